@@ -1,0 +1,61 @@
+# libdock: the C99 guidance library. Builds alone too (cmake -S libdock -B build-libdock).
+cmake_minimum_required(VERSION 3.20)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(libdock VERSION 0.1.0 LANGUAGES C)
+  include(GNUInstallDirs)
+endif()
+
+# The warning set the library must stay clean with (STYLE.md); -Werror makes it a gate.
+set(LIBDOCK_C_WARNINGS
+  -Wall -Wextra -Wpedantic -Werror -Wconversion -Wshadow -Wdouble-promotion
+  -Wfloat-equal -Wstrict-prototypes)
+
+set(LIBDOCK_MODULES
+  dock_common dock_angle dock_pid dock_ilos dock_hysteresis dock_fuzzy_tables
+  pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path
+  dock_law)
+set(LIBDOCK_SOURCES "")
+set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h")
+foreach(_m IN LISTS LIBDOCK_MODULES)
+  # DEVELOPMENT: modules are added as they land; made strict when all exist.
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${_m}.c")
+    list(APPEND LIBDOCK_SOURCES "src/${_m}.c")
+  endif()
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/${_m}.h")
+    list(APPEND LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/${_m}.h")
+  endif()
+endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
+  list(APPEND LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
+endif()
+
+add_library(libdock STATIC ${LIBDOCK_SOURCES})
+add_library(libdock::libdock ALIAS libdock)
+set_target_properties(libdock PROPERTIES
+  OUTPUT_NAME dock            # libdock.a
+  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  PUBLIC_HEADER "${LIBDOCK_HEADERS}")
+target_include_directories(libdock PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(libdock PRIVATE ${LIBDOCK_C_WARNINGS} -fno-fast-math)
+# libm for the f maths functions on hosted targets.
+if(UNIX AND NOT CMAKE_CROSSCOMPILING)
+  target_link_libraries(libdock PUBLIC m)
+endif()
+
+# Install: headers, library and a CMake package (find_package(libdock) -> libdock::libdock).
+include(CMakePackageConfigHelpers)
+install(TARGETS libdock EXPORT libdockTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  PUBLIC_HEADER DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/libdock)
+install(EXPORT libdockTargets NAMESPACE libdock:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libdock)
+configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/libdockConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/libdockConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libdock)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/libdockConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/libdockConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/libdockConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/libdock)

@@ -1,0 +1,57 @@
+/**
+ * @file dock_pid.h
+ * @brief PID on a scalar error with integral anti-windup (clamped integrator, conditional
+ *        integration while the output is saturated) and output saturation. Fixed step dt_s.
+ *
+ * Output u = kp*e + ki*I + kd*de/dt with I = integral of e dt, |ki*I| <= integral_limit and
+ * |u| <= output_limit. The derivative uses the error difference (first step: 0). Used by the
+ * cross-track, touchdown and sideslip laws (survey eq. 8 and Section III-C; anti-windup as in
+ * Fossen, Marine Control Systems, ref. [40]).
+ */
+#ifndef LIBDOCK_DOCK_PID_H
+#define LIBDOCK_DOCK_PID_H
+
+#include "libdock/dock_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    float kp;               /**< proportional gain [output unit / error unit], >= 0 */
+    float ki;               /**< integral gain [output unit / (error unit s)], >= 0 */
+    float kd;               /**< derivative gain [output unit s / error unit], >= 0 */
+    float integral_limit;   /**< anti-windup limit on |ki * I| [output unit], >= 0 */
+    float output_limit;     /**< saturation of |u| [output unit], > 0 */
+} dock_pid_params_t;
+
+typedef struct {
+    float integral;         /**< I, integral of the error [error unit s] */
+    float prev_error;       /**< error of the previous step [error unit] */
+    uint8_t has_prev;       /**< 1 once prev_error is valid */
+} dock_pid_state_t;
+
+/** @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE. */
+dock_status_t dock_pid_validate(const dock_pid_params_t *params);
+
+/** Zeroes the integrator and forgets the previous error. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_pid_reset(dock_pid_state_t *state);
+
+/**
+ * One PID step.
+ * @param error  the error e [error unit]
+ * @param dt_s   step [s], > 0
+ * @param output out: u [output unit]
+ * @param flags  out (may be NULL): DOCK_FLAG_INTEGRATOR_LIMITED and/or DOCK_FLAG_OUTPUT_SATURATED
+ *               are OR-ed in
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE / DOCK_E_INPUT_RANGE (state untouched,
+ *         output 0).
+ */
+dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
+                            float dt_s, float *output, uint32_t *flags);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_DOCK_PID_H */

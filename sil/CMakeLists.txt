@@ -1,0 +1,16 @@
+# SIL bench. sil_core: the plant, sensors, navigation and vehicle side; the apps link it.
+# Sources are listed per part (plant, sensors/navigation, vehicle side/loop).
+set(SIL_PLANT_SOURCES "")
+set(SIL_SENSING_SOURCES "")
+set(SIL_VEHICLE_SOURCES "")
+include("${CMAKE_CURRENT_SOURCE_DIR}/plant_sources.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/sensing_sources.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/vehicle_sources.cmake" OPTIONAL)
+
+add_library(sil_core STATIC ${SIL_PLANT_SOURCES} ${SIL_SENSING_SOURCES} ${SIL_VEHICLE_SOURCES})
+target_compile_features(sil_core PUBLIC cxx_std_17)
+target_include_directories(sil_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(sil_core PUBLIC Eigen3::Eigen PkgConfig::ODE dock_lcmtypes_cpp libdock Threads::Threads)
+target_compile_options(sil_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+
+include("${CMAKE_CURRENT_SOURCE_DIR}/apps.cmake" OPTIONAL)

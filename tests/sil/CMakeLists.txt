@@ -1,0 +1,13 @@
+# Check suites of the SIL bench (C++), one ctest each.
+# sil_add_check_test(<name> <sources...>)
+function(sil_add_check_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sil_core PkgConfig::CHECK)
+  target_compile_features(${name} PRIVATE cxx_std_17)
+  add_test(NAME sil.${name} COMMAND ${name})
+  set_tests_properties(sil.${name} PROPERTIES LABELS "sil" TIMEOUT 900)
+endfunction()
+
+include("${CMAKE_CURRENT_SOURCE_DIR}/plant_tests.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/sensing_tests.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/vehicle_tests.cmake" OPTIONAL)
