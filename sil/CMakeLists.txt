@@ -14,3 +14,4 @@ target_link_libraries(sil_core PUBLIC Eigen3::Eigen PkgConfig::ODE dock_lcmtypes
 target_compile_options(sil_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/apps.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake" OPTIONAL)
