@@ -21,10 +21,14 @@ extern "C" {
 #define DOCK_MAX_ABS_POSITION_M 1.0e5f  /**< |x|, |y| above this are rejected as out of range [m] */
 #define DOCK_MAX_ABS_SPEED_MPS 50.0f    /**< |velocity|, |current|, u_dock above this are rejected [m/s] */
 #define DOCK_MAX_DT_S 10.0f             /**< largest accepted guidance step [s] */
+#define DOCK_MAX_ABS_YAW_RATE_RADPS 10.0f /**< |yaw rate| above this is rejected as out of range [rad/s]
+                                             (a 3 m AUV turns at well under 1 rad/s) */
 
 /**
- * Checks one step input: every field finite, |x|,|y| <= DOCK_MAX_ABS_POSITION_M, speeds
- * <= DOCK_MAX_ABS_SPEED_MPS, 0 < dock_speed_mps.
+ * Checks one step input: every field finite, |x|,|y| <= DOCK_MAX_ABS_POSITION_M, |vel_x|, |vel_y|,
+ * |current_x|, |current_y| <= DOCK_MAX_ABS_SPEED_MPS, |yaw_rate| <= DOCK_MAX_ABS_YAW_RATE_RADPS,
+ * 0 < dock_speed_mps <= DOCK_MAX_ABS_SPEED_MPS. The heading may be any finite value. Non-finite is
+ * reported before out-of-range when both apply.
  * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE; DOCK_E_INPUT_RANGE.
  */
 dock_status_t dock_input_check(const dock_input_t *input);

@@ -38,7 +38,9 @@ dock_status_t dock_hysteresis_reset(dock_hysteresis_state_t *state);
  * @param distance_m  signed distance [m]
  * @param inside      out (may be NULL): the state after the update
  * @param changed     out (may be NULL): 1 when the state changed
- * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE (state untouched).
+ * @return DOCK_OK; DOCK_E_NULL (*inside = 0, *changed = 0); DOCK_E_INPUT_NONFINITE (state
+ *         untouched, *inside = the unchanged state, *changed = 0). The params are not re-validated
+ *         here: call dock_hysteresis_validate once before use.
  */
 dock_status_t dock_hysteresis_update(dock_hysteresis_state_t *state,
                                      const dock_hysteresis_params_t *params, float distance_m,

@@ -17,6 +17,10 @@
 extern "C" {
 #endif
 
+#define DOCK_ILOS_MIN_LOOKAHEAD_M 1.0e-3f /**< smallest accepted Delta [m] (keeps Delta^2 a normal float) */
+#define DOCK_ILOS_MAX_LOOKAHEAD_M 1.0e4f  /**< largest accepted Delta [m] */
+#define DOCK_ILOS_MAX_SIGMA 1.0e3f        /**< largest accepted sigma [1] */
+
 typedef struct {
     float lookahead_m;       /**< Delta, look-ahead distance [m], > 0 */
     float sigma;             /**< integral gain sigma [1], >= 0 */
@@ -27,7 +31,11 @@ typedef struct {
     float y_int_m;           /**< integral state y_int [m] */
 } dock_ilos_state_t;
 
-/** @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE. */
+/**
+ * Ranges: DOCK_ILOS_MIN_LOOKAHEAD_M <= lookahead_m <= DOCK_ILOS_MAX_LOOKAHEAD_M,
+ * 0 <= sigma <= DOCK_ILOS_MAX_SIGMA, 0 <= integral_limit_m <= DOCK_MAX_ABS_POSITION_M.
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE.
+ */
 dock_status_t dock_ilos_validate(const dock_ilos_params_t *params);
 
 /** Zeroes y_int. @return DOCK_OK; DOCK_E_NULL. */
@@ -40,8 +48,10 @@ dock_status_t dock_ilos_reset(dock_ilos_state_t *state);
  * @param dt_s             step [s], > 0
  * @param heading_ref_rad  out: psi_d wrapped to [-pi, pi) [rad]
  * @param flags            out (may be NULL): DOCK_FLAG_INTEGRATOR_LIMITED OR-ed in when clamped
- * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE / DOCK_E_INPUT_RANGE (state untouched,
- *         heading_ref_rad = path_angle_rad wrapped, or 0 if that is not finite).
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE / DOCK_E_INPUT_RANGE (|y| >
+ *         DOCK_MAX_ABS_POSITION_M, dt_s <= 0 or > DOCK_MAX_DT_S): state untouched,
+ *         heading_ref_rad = path_angle_rad wrapped, or 0 if that is not finite. The params are not
+ *         re-validated here: call dock_ilos_validate once before use.
  */
 dock_status_t dock_ilos_step(dock_ilos_state_t *state, const dock_ilos_params_t *params,
                              float cross_track_m, float path_angle_rad, float dt_s,

@@ -17,6 +17,10 @@
 extern "C" {
 #endif
 
+#define DOCK_PID_MAX_ABS_ERROR 1.0e6f  /**< |error| above this is rejected (DOCK_E_INPUT_RANGE) [error unit] */
+#define DOCK_PID_TERM_LIMIT 1.0e30f    /**< each of the P, I, D terms is clamped to this before summing,
+                                            so that overflowing products never make NaN [output unit] */
+
 typedef struct {
     float kp;               /**< proportional gain [output unit / error unit], >= 0 */
     float ki;               /**< integral gain [output unit / (error unit s)], >= 0 */
@@ -39,13 +43,20 @@ dock_status_t dock_pid_reset(dock_pid_state_t *state);
 
 /**
  * One PID step.
+ *
+ * I_new = I + e*dt (explicit Euler), clamped to |ki*I_new| <= integral_limit; if the unsaturated
+ * output exceeds output_limit with the same sign as e, I keeps its old value (conditional
+ * integration). With ki == 0, I is held at 0. Both anti-windup actions set
+ * DOCK_FLAG_INTEGRATOR_LIMITED.
  * @param error  the error e [error unit]
  * @param dt_s   step [s], > 0
  * @param output out: u [output unit]
  * @param flags  out (may be NULL): DOCK_FLAG_INTEGRATOR_LIMITED and/or DOCK_FLAG_OUTPUT_SATURATED
  *               are OR-ed in
- * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE / DOCK_E_INPUT_RANGE (state untouched,
- *         output 0).
+ * @return DOCK_OK; DOCK_E_NULL (output 0 if output is not NULL); DOCK_E_INPUT_NONFINITE (error or
+ *         dt_s not finite) / DOCK_E_INPUT_RANGE (|error| > DOCK_PID_MAX_ABS_ERROR, dt_s <= 0 or
+ *         dt_s > DOCK_MAX_DT_S): state untouched, output 0. The params are not re-validated here:
+ *         call dock_pid_validate once before use.
  */
 dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
                             float dt_s, float *output, uint32_t *flags);
