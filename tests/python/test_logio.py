@@ -1,0 +1,172 @@
+"""Reading logs: round trip, channel filter, and every bad-file case (missing, empty, truncated
+mid-event, truncated mid-header, corrupt sync word in the middle, damaged length, wrong channel
+contents). The offsets expected are found with the test's own frame parser (conftest.event_offsets)."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from libdock_tools import logio
+from libdock_tools._lcm import dock
+from libdock_tools.logio import LogError, LogWarning
+
+from conftest import event_offsets, result_msg, write_log, write_results
+
+
+def five_results(tmp_path, name="r.lcmlog"):
+    msgs = [result_msg(trial=i, mouth_y_m=0.01 * i, current_x_mps=0.1) for i in range(5)]
+    return write_results(tmp_path / name, msgs)
+
+
+def test_round_trip_values(tmp_path):
+    p = five_results(tmp_path)
+    r, idx = logio.read_results(p)
+    assert len(r) == 5 and len(idx) == 5
+    assert r["trial"].tolist() == [0, 1, 2, 3, 4]
+    assert r["mouth_y_m"] == pytest.approx([0.0, 0.01, 0.02, 0.03, 0.04])
+    assert r["method"][0] == "pure-pursuit"
+    assert idx.truncated_at is None
+
+
+def test_channel_filter_skips_other_channels(tmp_path):
+    nav = dock.nav_estimate_t()
+    nav.x_m = -5.0
+    p = write_log(tmp_path / "mix.lcmlog", [("NAV_ESTIMATE", nav, 0), ("RUN_RESULT", result_msg(trial=7), 1),
+                                            ("SOMETHING_ELSE", b"\x00\x01", 2)])
+    r, idx = logio.read_results(p)
+    assert len(idx) == 3 and len(r) == 1 and r["trial"][0] == 7
+    run = logio.read_run_log(p)
+    assert run.count("NAV_ESTIMATE") == 1 and run["NAV_ESTIMATE"]["x_m"][0] == -5.0
+    assert run.result["trial"] == 7
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(LogError, match="no such file") as ei:
+        logio.read_results(tmp_path / "nope.lcmlog")
+    assert "nope.lcmlog" in str(ei.value)
+
+
+def test_empty_file(tmp_path):
+    p = tmp_path / "empty.lcmlog"
+    p.write_bytes(b"")
+    with pytest.raises(LogError, match="empty file") as ei:
+        logio.read_results(p)
+    assert ei.value.offset == 0
+
+
+def test_truncated_last_event_is_a_warning_and_complete_events_are_used(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = open(p, "rb").read()
+    cut = offs[4] + 40                       # inside the 5th event's data
+    (tmp_path / "t.lcmlog").write_bytes(data[:cut])
+    with pytest.warns(LogWarning, match=f"at byte {offs[4]}"):
+        r, idx = logio.read_results(tmp_path / "t.lcmlog")
+    assert len(r) == 4 and idx.truncated_at == offs[4]
+    assert r["trial"].tolist() == [0, 1, 2, 3]
+
+
+def test_truncated_inside_the_header(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = open(p, "rb").read()
+    for cut in (offs[4] + 2, offs[4] + 10):  # in the sync word / in the header
+        (tmp_path / "t.lcmlog").write_bytes(data[:cut])
+        with pytest.warns(LogWarning):
+            r, idx = logio.read_results(tmp_path / "t.lcmlog")
+        assert len(r) == 4 and idx.truncated_at == offs[4]
+
+
+def test_corrupt_sync_word_in_the_middle_is_an_error(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = bytearray(open(p, "rb").read())
+    data[offs[2]] ^= 0xFF
+    (tmp_path / "c.lcmlog").write_bytes(bytes(data))
+    with pytest.raises(LogError, match="bad sync word") as ei:
+        logio.read_results(tmp_path / "c.lcmlog")
+    assert ei.value.offset == offs[2]
+    assert f"at byte {offs[2]}" in str(ei.value) and "c.lcmlog" in str(ei.value)
+
+
+def test_damaged_length_in_the_middle_is_an_error_not_a_truncation(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = bytearray(open(p, "rb").read())
+    data[offs[1] + 24:offs[1] + 28] = (10_000_000).to_bytes(4, "big")  # data length of event 1
+    (tmp_path / "d.lcmlog").write_bytes(bytes(data))
+    with pytest.raises(LogError) as ei:
+        logio.read_results(tmp_path / "d.lcmlog")
+    assert ei.value.offset == offs[1]
+
+
+def test_garbage_file(tmp_path):
+    p = tmp_path / "g.lcmlog"
+    p.write_bytes(b"this is not an LCM log at all" * 4)
+    with pytest.raises(LogError, match="bad sync word") as ei:
+        logio.read_results(p)
+    assert ei.value.offset == 0
+
+
+def test_wrong_channel_contents(tmp_path):
+    # A nav_estimate_t written on RUN_RESULT: the fingerprint does not match run_result_t.
+    good = result_msg()
+    nav = dock.nav_estimate_t()
+    p = write_log(tmp_path / "w.lcmlog", [("RUN_RESULT", good, 0), ("RUN_RESULT", nav, 1)])
+    offs = event_offsets(p)
+    with pytest.raises(LogError, match="does not decode as run_result_t") as ei:
+        logio.read_results(p)
+    assert ei.value.offset == offs[1]
+    # A run_result_t cut short (right fingerprint, too few bytes)
+    p = write_log(tmp_path / "w2.lcmlog", [("RUN_RESULT", good.encode()[:30], 0)])
+    with pytest.raises(LogError, match="does not decode") as ei:
+        logio.read_results(p)
+    assert ei.value.offset == 0
+
+
+def test_no_result_events(tmp_path):
+    nav = dock.nav_estimate_t()
+    p = write_log(tmp_path / "n.lcmlog", [("NAV_ESTIMATE", nav, 0)])
+    with pytest.raises(LogError, match="no RUN_RESULT events"):
+        logio.read_results(p)
+
+
+def test_directory_instead_of_file(tmp_path):
+    with pytest.raises(LogError, match="directory"):
+        logio.read_results(tmp_path)
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "libdock_tools.cli", *args], capture_output=True, text=True,
+                          env={**os.environ, "MPLBACKEND": "Agg"})
+
+
+def test_cli_errors_name_file_and_offset_without_traceback(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = bytearray(open(p, "rb").read())
+    data[offs[3] + 1] ^= 0x55
+    bad = tmp_path / "bad.lcmlog"
+    bad.write_bytes(bytes(data))
+    cp = _cli("score", str(bad))
+    assert cp.returncode == 2
+    assert f"bad.lcmlog: bad sync word" in cp.stderr and f"at byte {offs[3]}" in cp.stderr
+    assert "Traceback" not in cp.stderr
+    cp = _cli("inspect", str(tmp_path / "missing.lcmlog"))
+    assert cp.returncode == 2 and "missing.lcmlog: no such file" in cp.stderr and "Traceback" not in cp.stderr
+    cp = _cli("report", str(tmp_path / "no-such-dir"))
+    assert cp.returncode == 2 and "no such sweep directory" in cp.stderr
+
+
+def test_cli_truncated_results_warns_and_scores(tmp_path):
+    p = five_results(tmp_path)
+    offs = event_offsets(p)
+    data = open(p, "rb").read()
+    (tmp_path / "results.lcmlog").write_bytes(data[:offs[4] + 5])
+    cp = _cli("score", "--json", str(tmp_path))
+    assert cp.returncode == 0, cp.stderr
+    assert f"incomplete last event at byte {offs[4]}" in cp.stderr
+    assert '"runs": 4' in cp.stdout

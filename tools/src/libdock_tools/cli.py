@@ -1,0 +1,162 @@
+"""dock-tools: command-line entry point (argparse subcommands).
+
+Errors a user can act on go to stderr as one line, exit code 2; no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import warnings
+
+import numpy as np
+
+from .logio import LogError, LogWarning
+from .sweep import SweepError
+
+EXIT_ERROR = 2
+
+
+def _say_notes(notes):
+    for n in notes:
+        print(f"dock-tools: note: {n}", file=sys.stderr)
+
+
+def _summary(args):
+    from .sweep import summarise_sweep
+    sw, s = summarise_sweep(args.sweep_dir)
+    _say_notes(s.notes)
+    return sw, s
+
+
+def cmd_score(args):
+    from . import tables
+    _, s = _summary(args)
+    if args.json:
+        out = {"levels": {}}
+        for i, lvl in enumerate(s.levels):
+            out["levels"][str(int(lvl))] = [
+                {k: (None if isinstance(v, float) and not np.isfinite(v) else v) for k, v in row.items()}
+                for row in tables.level_rows(s, i)]
+        out["runs"] = int(s.runs.sum())
+        out["expected_runs"] = int(s.expected_runs.sum())
+        print(json.dumps(out, indent=1))
+    else:
+        for i in range(len(s.levels)):
+            print(tables.markdown_table(s, i, with_definition=False))
+        print(tables.SCORE_DEFINITION)
+        print(f"\nruns: {int(s.runs.sum())} of {int(s.expected_runs.sum())}")
+    return 0
+
+
+def _out(args, default_sub):
+    return args.out or os.path.join(args.sweep_dir if os.path.isdir(args.sweep_dir)
+                                    else os.path.dirname(os.path.abspath(args.sweep_dir)), default_sub)
+
+
+def cmd_tables(args):
+    from . import tables
+    _, s = _summary(args)
+    for p in tables.write_tables(s, _out(args, "tables")):
+        print(p)
+    return 0
+
+
+def cmd_plots(args):
+    from . import plots
+    _, s = _summary(args)
+    figs = plots.all_figures(s, _out(args, "plots"))
+    for p in figs.values():
+        print(p)
+    return 0
+
+
+def cmd_report(args):
+    from . import report
+    sw, s = _summary(args)
+    path = report.write_report(sw, s, _out(args, "report"))
+    print(f"report: {os.path.abspath(path)}")
+    return 0
+
+
+def cmd_inspect(args):
+    from .inspect_run import inspect_log
+    png, lines = inspect_log(args.log, args.out)
+    for line in lines:
+        print(line)
+    print(f"figure: {os.path.abspath(png)}")
+    return 0
+
+
+def cmd_gmap(args):
+    from . import plots
+    print(plots.gmap_figure(args.out))
+    return 0
+
+
+def cmd_bench(args):
+    from .bench import format_bench, run_bench
+    r = run_bench(work_dir=args.keep, repeats=args.repeats, keep=bool(args.keep))
+    print(format_bench(r))
+    return 0 if r["total_s"] < r["goal_s"] or not args.check else 1
+
+
+def build_parser():
+    p = argparse.ArgumentParser(prog="dock-tools", description="Analyse libdock SIL docking runs: scores, "
+                                "tables, figures, HTML report, single-run inspection.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def sweep_cmd(name, func, help_, out_help=None):
+        sp = sub.add_parser(name, help=help_, description=help_)
+        sp.add_argument("sweep_dir", help="sweep directory (manifest.json + results.lcmlog) or a results .lcmlog")
+        if out_help:
+            sp.add_argument("--out", metavar="DIR", help=out_help)
+        sp.set_defaults(func=func)
+        return sp
+
+    sp = sweep_cmd("score", cmd_score, "print the score table of every level")
+    sp.add_argument("--json", action="store_true", help="print JSON instead of Markdown")
+    sweep_cmd("tables", cmd_tables, "write the score tables (Markdown and CSV) per level",
+              "output directory (default <sweep-dir>/tables)")
+    sweep_cmd("plots", cmd_plots, "write the figures (g map, score summary, g_bar maps per method and level)",
+              "output directory (default <sweep-dir>/plots)")
+    sweep_cmd("report", cmd_report, "write an offline HTML report with tables, figures and definitions",
+              "output directory (default <sweep-dir>/report)")
+    sp = sub.add_parser("inspect", help="plot and summarise one run's log (dock-sim)",
+                        description="plot and summarise one run's log (dock-sim)")
+    sp.add_argument("log", help="a single-run .lcmlog")
+    sp.add_argument("--out", metavar="DIR", help="where to write the PNG (default: beside the log)")
+    sp.set_defaults(func=cmd_inspect)
+    sp = sub.add_parser("gmap", help="draw g over entrance offset and heading (survey Fig. 19)")
+    sp.add_argument("--out", metavar="FILE", default="gmap.png", help="PNG path (default gmap.png)")
+    sp.set_defaults(func=cmd_gmap)
+    sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
+    sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
+    sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep here and keep it")
+    sp.add_argument("--check", action="store_true", help="exit 1 when the 10 s goal is missed")
+    sp.set_defaults(func=cmd_bench)
+    return p
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    warnings.simplefilter("ignore", LogWarning)  # the readers' warnings are printed as notes
+    try:
+        return args.func(args)
+    except (LogError, SweepError) as exc:
+        print(f"dock-tools: error: {exc}", file=sys.stderr)
+    except OSError as exc:
+        name = f"{exc.filename}: " if exc.filename else ""
+        print(f"dock-tools: error: {name}{exc.strerror or exc}", file=sys.stderr)
+    except ValueError as exc:
+        print(f"dock-tools: error: {exc}", file=sys.stderr)
+    except KeyboardInterrupt:
+        print("dock-tools: interrupted", file=sys.stderr)
+    return EXIT_ERROR
+
+
+if __name__ == "__main__":
+    sys.exit(main())

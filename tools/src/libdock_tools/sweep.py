@@ -1,0 +1,279 @@
+"""A sweep directory (manifest.json + results.lcmlog) and its summary: mean maps, scores, counts.
+
+The summary is computed with array indexing (np.bincount on flattened keys, fancy assignment),
+never a Python loop over runs. Definitions: docs/scoring.md.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import analysis
+from .constants import METHOD_IDS, OUTCOME_NAMES
+from .logio import LogError, LogWarning, read_results
+
+GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
+
+
+class SweepError(Exception):
+    """A sweep directory that cannot be used (message names the file)."""
+
+
+@dataclass
+class Sweep:
+    path: str
+    manifest: dict
+    results: np.ndarray
+    warnings: list = field(default_factory=list)
+
+
+def _find_results(path):
+    path = os.fspath(path)
+    if os.path.isdir(path):
+        return path, os.path.join(path, "results.lcmlog")
+    if os.path.isfile(path) and path.endswith(".lcmlog"):
+        return os.path.dirname(path) or ".", path
+    if not os.path.exists(path):
+        raise SweepError(f"{path}: no such sweep directory")
+    raise SweepError(f"{path}: not a sweep directory (expected a directory with manifest.json and results.lcmlog)")
+
+
+def load_manifest(sweep_dir):
+    """Reads <sweep_dir>/manifest.json; returns ({} , warning) when it is absent."""
+    mpath = os.path.join(sweep_dir, "manifest.json")
+    if not os.path.exists(mpath):
+        return {}, f"{mpath}: no manifest; the grid, levels and methods are taken from the results"
+    try:
+        with open(mpath, "r", encoding="utf-8") as fh:
+            m = json.load(fh)
+    except json.JSONDecodeError as exc:
+        raise SweepError(f"{mpath}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})") from None
+    except OSError as exc:
+        raise SweepError(f"{mpath}: cannot read ({exc.strerror})") from None
+    if not isinstance(m, dict):
+        raise SweepError(f"{mpath}: expected a JSON object at the top level")
+    return m, None
+
+
+def load_sweep(path) -> Sweep:
+    """Loads a sweep directory (or a results.lcmlog path). Raises SweepError / LogError."""
+    sweep_dir, rpath = _find_results(path)
+    manifest, mwarn = load_manifest(sweep_dir)
+    notes = [mwarn] if mwarn else []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", LogWarning)
+        results, index = read_results(rpath)
+    for w in caught:
+        if issubclass(w.category, LogWarning):
+            notes.append(str(w.message))
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return Sweep(sweep_dir, manifest, results, notes)
+
+
+# --- the manifest's description of the study --------------------------------------------------
+
+def _axis(values):
+    a = np.unique(np.round(np.asarray(values, dtype=float), GRID_DECIMALS))
+    return a
+
+
+def grid_from_manifest(manifest):
+    """(u_values, v_values) of the current grid named in the manifest, or None.
+
+    Accepted forms: "current_grid": {"x_mps": [...], "y_mps": [...]} (also keys "x"/"y", "u"/"v");
+    "currents_x_mps" + "currents_y_mps"; "current_values_mps": [...] (both axes);
+    "currents": [[u, v], ...] or [{"x_mps": u, "y_mps": v}, ...].
+    """
+    m = manifest or {}
+    cg = m.get("current_grid")
+    if isinstance(cg, dict):
+        for kx, ky in (("x_mps", "y_mps"), ("x", "y"), ("u", "v"), ("u_mps", "v_mps")):
+            if kx in cg and ky in cg:
+                return _axis(cg[kx]), _axis(cg[ky])
+        if "values_mps" in cg:
+            return _axis(cg["values_mps"]), _axis(cg["values_mps"])
+    if "currents_x_mps" in m and "currents_y_mps" in m:
+        return _axis(m["currents_x_mps"]), _axis(m["currents_y_mps"])
+    if "current_values_mps" in m:
+        return _axis(m["current_values_mps"]), _axis(m["current_values_mps"])
+    cur = m.get("currents")
+    if isinstance(cur, list) and cur:
+        if all(isinstance(c, (list, tuple)) and len(c) == 2 for c in cur):
+            arr = np.asarray(cur, dtype=float)
+            return _axis(arr[:, 0]), _axis(arr[:, 1])
+        if all(isinstance(c, dict) for c in cur):
+            kx = next((k for k in ("x_mps", "current_x_mps", "x", "u") if k in cur[0]), None)
+            ky = next((k for k in ("y_mps", "current_y_mps", "y", "v") if k in cur[0]), None)
+            if kx and ky:
+                return _axis([c[kx] for c in cur]), _axis([c[ky] for c in cur])
+    return None
+
+
+def _manifest_ids(manifest, key, names=None):
+    vals = manifest.get(key) if manifest else None
+    if not isinstance(vals, list) or not vals:
+        return None
+    out = []
+    for v in vals:
+        if isinstance(v, dict):
+            v = v.get("id", v.get("method_id", v.get("level", v.get("name"))))
+        if isinstance(v, str) and names is not None:
+            if v not in names:
+                return None
+            v = names[v]
+        try:
+            out.append(int(v))
+        except (TypeError, ValueError):
+            return None
+    return np.unique(np.asarray(out, dtype=np.int64))
+
+
+def _manifest_trials(manifest):
+    for k in ("trials", "trials_per_current", "n_trials"):
+        v = (manifest or {}).get(k)
+        if isinstance(v, int) and v > 0:
+            return v
+    return None
+
+
+# --- summary ------------------------------------------------------------------------------------
+
+@dataclass
+class Summary:
+    levels: np.ndarray          # (L,) level numbers
+    methods: np.ndarray         # (M,) method ids
+    u: np.ndarray               # (NU,) current x values of the grid [m/s]
+    v: np.ndarray               # (NV,) current y values of the grid [m/s]
+    trials: np.ndarray          # (T,) trial numbers seen
+    expected_trials: int        # trials per current the study asks for
+    g: np.ndarray               # (N,) g of each (deduplicated, on-grid) run
+    gbar: np.ndarray            # (L, M, NU, NV) mean g per current, NaN where no run
+    nruns: np.ndarray           # (L, M, NU, NV) runs per current
+    trial_maps: np.ndarray      # (L, M, NU, NV, T) g of each trial, NaN where missing
+    score: np.ndarray           # (L, M) score of the mean map, NaN where the method has no runs
+    trial_scores: np.ndarray    # (L, M, T) score of each complete per-trial map, NaN otherwise
+    score_mean: np.ndarray      # (L, M) mean of trial_scores
+    score_std: np.ndarray       # (L, M) sample std (ddof=1) of trial_scores
+    n_trial_maps: np.ndarray    # (L, M) complete per-trial maps used for mean / std
+    counts: np.ndarray          # (L, M, K) outcome counts, K = docked missed timeout stuck diverged other
+    runs: np.ndarray            # (L, M) runs
+    expected_runs: np.ndarray   # (L, M) NU * NV * expected_trials
+    mean_m_l: np.ndarray        # (L, M) mean momentum lost m_l over runs that crossed both sections [N s]
+    duplicates: int = 0
+    off_grid: int = 0
+    notes: list = field(default_factory=list)
+
+    @property
+    def count_names(self):
+        return [OUTCOME_NAMES[k] for k in range(len(OUTCOME_NAMES))] + ["other"]
+
+
+def summarise(results: np.ndarray, manifest: dict | None = None) -> Summary:
+    """Mean maps, scores (docs/scoring.md) and counts per level and method, vectorised."""
+    r = results
+    notes = []
+    if len(r) == 0:
+        raise SweepError("no runs to summarise")
+    grid = grid_from_manifest(manifest)
+    cx = np.round(r["current_x_mps"].astype(float), GRID_DECIMALS)
+    cy = np.round(r["current_y_mps"].astype(float), GRID_DECIMALS)
+    if grid is None:
+        u, v = _axis(cx), _axis(cy)
+    else:
+        u, v = grid
+    levels = _manifest_ids(manifest, "levels")
+    lv_seen = np.unique(r["level"].astype(np.int64))
+    levels = lv_seen if levels is None else np.union1d(levels, lv_seen)
+    methods = _manifest_ids(manifest, "methods", METHOD_IDS)
+    md_seen = np.unique(r["method_id"].astype(np.int64))
+    methods = md_seen if methods is None else np.union1d(methods, md_seen)
+
+    iu = np.clip(np.searchsorted(u, cx), 0, len(u) - 1)
+    iv = np.clip(np.searchsorted(v, cy), 0, len(v) - 1)
+    on_grid = (np.abs(u[iu] - cx) < 1e-9) & (np.abs(v[iv] - cy) < 1e-9)
+    off_grid = int((~on_grid).sum())
+    if off_grid:
+        notes.append(f"{off_grid} runs have a current off the grid and are left out")
+    li = np.searchsorted(levels, r["level"].astype(np.int64))
+    mi = np.searchsorted(methods, r["method_id"].astype(np.int64))
+    trial_vals = r["trial"].astype(np.int64)
+    trials = np.unique(trial_vals[on_grid]) if on_grid.any() else np.zeros(0, np.int64)
+    ti = np.searchsorted(trials, trial_vals)
+    L, M, NU, NV, T = len(levels), len(methods), len(u), len(v), max(len(trials), 1)
+    ti = np.clip(ti, 0, T - 1)
+
+    # Deduplicate (a resumed sweep may have written a run twice): keep the last occurrence.
+    key = np.ravel_multi_index((li, mi, iu, iv, ti), (L, M, NU, NV, T))
+    key = np.where(on_grid, key, -1)
+    rev_unique, rev_first = np.unique(key[::-1], return_index=True)
+    keep = np.zeros(len(r), bool)
+    keep[len(r) - 1 - rev_first] = True
+    keep &= on_grid
+    duplicates = int(on_grid.sum() - keep.sum())
+    if duplicates:
+        notes.append(f"{duplicates} duplicate runs (same level, method, current, trial): the last one is used")
+
+    rk = r[keep]
+    li, mi, iu, iv, ti = li[keep], mi[keep], iu[keep], iv[keep], ti[keep]
+    g = analysis.geometric_value(rk["mouth_x_m"], rk["mouth_y_m"], rk["mouth_heading_rad"],
+                                 rk["mouth_crossed"] != 0)
+    cell = np.ravel_multi_index((li, mi, iu, iv), (L, M, NU, NV))
+    ncell = L * M * NU * NV
+    nruns = np.bincount(cell, minlength=ncell).reshape(L, M, NU, NV)
+    gsum = np.bincount(cell, weights=g, minlength=ncell).reshape(L, M, NU, NV)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gbar = np.where(nruns > 0, gsum / np.maximum(nruns, 1), np.nan)
+
+    trial_maps = np.full((L, M, NU, NV, T), np.nan)
+    trial_maps[li, mi, iu, iv, ti] = g
+
+    runs = nruns.sum(axis=(2, 3))
+    sc = np.where(runs > 0, analysis.score(gbar, u, v), np.nan)
+    tm = np.moveaxis(trial_maps, -1, 2)              # (L, M, T, NU, NV)
+    complete = np.isfinite(tm).all(axis=(-2, -1))    # (L, M, T)
+    tscores = np.where(complete, analysis.score(tm, u, v), np.nan)
+    n_tm = complete.sum(axis=-1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        smean = np.where(n_tm > 0, np.nansum(np.where(complete, tscores, 0.0), axis=-1) / np.maximum(n_tm, 1), np.nan)
+        dev = np.where(complete, tscores - smean[..., None], 0.0)
+        sstd = np.where(n_tm > 1, np.sqrt((dev ** 2).sum(axis=-1) / np.maximum(n_tm - 1, 1)), np.nan)
+
+    K = len(OUTCOME_NAMES) + 1
+    oc = rk["outcome"].astype(np.int64)
+    oc = np.where((oc >= 0) & (oc < K - 1), oc, K - 1)
+    counts = np.bincount(np.ravel_multi_index((li, mi, oc), (L, M, K)),
+                         minlength=L * M * K).reshape(L, M, K)
+
+    both = (rk["mouth_crossed"] != 0) & (rk["throat_crossed"] != 0)
+    col = analysis.collision_analysis(rk["vehicle_mass_kg"], rk["mouth_speed_mps"], rk["throat_speed_mps"],
+                                      rk["thruster_impulse_ns"], both)
+    lm = np.ravel_multi_index((li, mi), (L, M))
+    ml_ok = np.isfinite(col["m_l"])
+    n_ml = np.bincount(lm[ml_ok], minlength=L * M).reshape(L, M)
+    s_ml = np.bincount(lm[ml_ok], weights=col["m_l"][ml_ok], minlength=L * M).reshape(L, M)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean_ml = np.where(n_ml > 0, s_ml / np.maximum(n_ml, 1), np.nan)
+
+    exp_trials = _manifest_trials(manifest) or int(len(trials))
+    expected = np.full((L, M), NU * NV * exp_trials, dtype=np.int64)
+    incomplete = runs < expected
+    if incomplete.any():
+        notes.append(f"{int(incomplete.sum())} of {L * M} (level, method) pairs have fewer runs than "
+                     f"the grid asks for ({NU} x {NV} currents x {exp_trials} trials); "
+                     f"missing grid points count as failures in the score")
+    return Summary(levels, methods, u, v, trials, exp_trials, g, gbar, nruns, trial_maps, sc, tscores,
+                   smean, sstd, n_tm, counts, runs, expected, mean_ml, duplicates, off_grid, notes)
+
+
+def summarise_sweep(path):
+    """load_sweep + summarise; returns (sweep, summary)."""
+    sw = load_sweep(path)
+    s = summarise(sw.results, sw.manifest)
+    s.notes = sw.warnings + s.notes
+    return sw, s

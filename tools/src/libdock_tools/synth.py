@@ -1,0 +1,88 @@
+"""Synthetic sweeps for the scoring benchmark and for trying the tools without the simulator.
+
+The numbers are made up (a seeded random model of entrance offsets and headings that worsen with
+the current); they exercise the readers and the maths, they are not results.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+
+import lcm
+import numpy as np
+
+from ._lcm.dock import run_result_t
+from .constants import (CURRENT_VALUES_MPS, LEVELS, METHOD_NAMES, MOUTH_X_M, OUTCOME_NAMES,
+                        THROAT_X_M, TRIALS_PER_CURRENT)
+
+
+def synth_runs(levels=LEVELS, methods=tuple(METHOD_NAMES), currents=CURRENT_VALUES_MPS,
+               trials=TRIALS_PER_CURRENT, seed=12345):
+    """Column arrays of a synthetic study (one entry per run), in sweep order."""
+    L, M, C, T = np.meshgrid(np.asarray(levels), np.asarray(methods), np.arange(len(currents) ** 2),
+                             np.arange(trials), indexing="ij")
+    L, M, C, T = L.ravel(), M.ravel(), C.ravel(), T.ravel()
+    n = L.size
+    cur = np.asarray(currents, float)
+    cx, cy = cur[C // len(cur)], cur[C % len(cur)]
+    rng = np.random.default_rng(seed)
+    speed = np.where(L == 3, 0.3, 1.0)
+    badness = (np.hypot(cx, cy) / speed) * (0.4 + 0.1 * M) + 0.05 * L
+    crossed = rng.random(n) > np.clip(badness - 0.3, 0.0, 0.95)
+    y_e = rng.normal(0.0, 0.05 + 0.3 * badness)
+    alpha = rng.normal(0.0, 0.05 + 0.2 * badness) - 0.3 * np.arctan2(y_e, -MOUTH_X_M)
+    inside = np.abs(y_e) < 0.5
+    outcome = np.where(~crossed, 2, np.where(inside, 0, 1))
+    v1 = speed * (0.9 + 0.1 * rng.random(n))
+    v2 = v1 * np.where(inside, 0.6 + 0.3 * rng.random(n), 0.0)
+    cols = {
+        "level": L, "method_id": M, "current_x_mps": cx, "current_y_mps": cy, "current_index": C,
+        "trial": T, "seed": (L * 1_000_000 + M * 100_000 + C * 100 + T).astype(np.int64),
+        "dock_speed_mps": speed, "outcome": outcome, "mouth_crossed": crossed.astype(np.int8),
+        "mouth_x_m": np.full(n, MOUTH_X_M), "mouth_y_m": y_e, "mouth_heading_rad": alpha,
+        "mouth_speed_mps": np.where(crossed, v1, 0.0), "mouth_time_s": np.where(crossed, 300.0 / speed, 0.0),
+        "throat_crossed": (crossed & inside).astype(np.int8), "throat_x_m": np.full(n, THROAT_X_M),
+        "throat_speed_mps": np.where(crossed & inside, v2, 0.0), "vehicle_mass_kg": np.full(n, 52.0),
+        "thruster_impulse_ns": np.where(crossed & inside, 20.0 * rng.random(n), 0.0),
+    }
+    return cols
+
+
+def write_results_log(path, cols):
+    """Writes the columns as RUN_RESULT events (one per run) with lcm.EventLog."""
+    n = len(cols["level"])
+    log = lcm.EventLog(os.fspath(path), "w", overwrite=True)
+    names = list(cols)
+    lists = [np.asarray(cols[k]).tolist() for k in names]
+    msg = run_result_t()
+    msg.schema_version = 1
+    msg.start_x_m = -300.0
+    msg.time_limit_s = 900.0
+    for i in range(n):
+        for k, col in zip(names, lists):
+            setattr(msg, k, col[i])
+        msg.method = METHOD_NAMES.get(msg.method_id, "unknown")
+        msg.outcome_name = OUTCOME_NAMES.get(msg.outcome, "unknown")
+        log.write_event(i * 1000, "RUN_RESULT", msg.encode())
+    log.close()
+    return n
+
+
+def write_sweep_dir(out_dir, seed=12345, **kw):
+    """A synthetic sweep directory (manifest.json + results.lcmlog). Returns the run count."""
+    os.makedirs(out_dir, exist_ok=True)
+    cols = synth_runs(seed=seed, **kw)
+    n = write_results_log(os.path.join(out_dir, "results.lcmlog"), cols)
+    cur = [float(c) for c in kw.get("currents", CURRENT_VALUES_MPS)]
+    manifest = {
+        "synthetic": True,
+        "levels": [int(x) for x in kw.get("levels", LEVELS)],
+        "methods": [METHOD_NAMES[int(m)] for m in kw.get("methods", METHOD_NAMES)],
+        "current_grid": {"x_mps": cur, "y_mps": cur},
+        "trials": int(kw.get("trials", TRIALS_PER_CURRENT)),
+        "total_runs": n,
+    }
+    with open(os.path.join(out_dir, "manifest.json"), "w", encoding="utf-8") as fh:
+        json.dump(manifest, fh, indent=2)
+    return n
