@@ -1,0 +1,178 @@
+// Vehicle navigation of the SIL bench (docs/sensing.md, section "Navigation filter").
+//  Level 1: truth pass-through (true pose, velocity over ground and current).
+//  Levels 2, 3: a 2-state Kalman filter of the vehicle position (x, y) in {D}, predicted by DVL
+//  bottom-track dead reckoning rotated by the AHRS heading and corrected by USBL fixes (converted
+//  to a vehicle position with the AHRS heading at the fix's measurement time, applied at that
+//  time by a delayed-state correction, behind a chi-square gate); plus a 2-state Kalman filter of
+//  the ocean current from bottom-track minus water-track velocity rotated to {D}.
+//
+// Use per step: feed the messages that arrived (on_ahrs_depth, on_dvl, on_usbl; at Level 1
+// on_truth), then const dock::nav_estimate_t& est = nav.step(t_s). No heap after construction;
+// fixed-size Eigen 2x2 matrices only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include <dock/ahrs_depth_t.hpp>
+#include <dock/dvl_t.hpp>
+#include <dock/nav_estimate_t.hpp>
+#include <dock/usbl_fix_t.hpp>
+
+#include "sil/sensors.hpp"
+
+namespace sil {
+
+/// Filter parameters. The measurement-noise figures default to the sensor models' (a matched
+/// filter); the rest are tuning values documented in docs/parameters-sensing.md.
+struct NavigationParams {
+    double usbl_range_sigma_m = 0.05;          ///< slant-range noise, constant part [m]
+    double usbl_range_sigma_per_m = 0.001;     ///< slant-range noise per metre of range [m/m]
+    double usbl_bearing_sigma_rad = 0.2 * 3.14159265358979323846 / 180.0;   ///< bearing noise [rad]
+    double usbl_elevation_sigma_rad = 0.5 * 3.14159265358979323846 / 180.0; ///< elevation noise [rad]
+    double heading_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0;        ///< AHRS heading noise [rad]
+    double dvl_bottom_sigma_mps = 0.003;       ///< bottom-track noise per axis [m/s]
+    double dvl_water_sigma_mps = 0.0075;       ///< water-track noise per axis [m/s]
+    double dvl_period_s = 0.2;                 ///< DVL sample period (each sample is held this long) [s]
+    double ahrs_period_s = 0.05;               ///< AHRS sample period [s]
+    double position_random_walk_m2ps = 1e-4;   ///< extra position process noise (unmodelled motion between samples) [m^2/s]
+    double current_random_walk_m2ps3 = 1e-6;   ///< current process noise (the current is nearly constant) [m^2/s^3]
+    double current_prior_sigma_mps = 0.5;      ///< prior sigma of each current component (prior mean 0) [m/s]
+    double gate_probability = 0.999;           ///< chi-square (2 dof) gate on the USBL innovation [1]
+    int reinit_after_rejections = 10;          ///< this many consecutive gated fixes re-initialise the position [count]
+    double velocity_timeout_s = 1.0;           ///< no usable DVL velocity for longer: inflate the process noise [s]
+    double velocity_lost_sigma_mps = 0.3;      ///< velocity uncertainty while the DVL is silent [m/s]
+    double history_max_age_s = 5.0;            ///< fixes measured longer ago than this are dropped as stale [s]
+};
+
+/// The defaults, with the measurement-noise figures and sample periods taken from `sensors`.
+NavigationParams default_navigation_params(const SensorParams& sensors = default_sensor_params());
+
+/// Throws std::invalid_argument naming the first bad field.
+void validate_navigation_params(const NavigationParams& params);
+
+/// Initial state. The survey initialises at the surface with GPS; here: a position with an
+/// isotropic sigma. A very large sigma (e.g. 1e4 m) makes the first USBL fix initialise.
+struct NavPrior {
+    double x_m = -300.0;         ///< prior position in {D}, x [m]
+    double y_m = 0.0;            ///< prior position in {D}, y [m]
+    double sigma_m = 5.0;        ///< prior sigma of each coordinate [m]
+    double z_m = 0.0;            ///< depth reported until the first depth measurement [m]
+    double heading_rad = 0.0;    ///< heading reported until the first AHRS measurement [rad]
+};
+
+/// Counters beyond the ones in dock::nav_estimate_t.
+struct NavStats {
+    std::int64_t inputs_rejected = 0;  ///< messages refused: non-finite or inconsistent fields
+    std::int64_t usbl_stale = 0;       ///< fixes measured too long ago (outside the history) or without a heading
+    std::int64_t usbl_reinit = 0;      ///< re-initialisations after reinit_after_rejections gated fixes
+    std::int64_t dvl_water_fallback = 0; ///< propagation steps on water-track + current (no bottom lock)
+    double last_usbl_nis = 0.0;        ///< normalised innovation squared of the last fix [1]
+};
+
+class Navigation {
+public:
+    /// Throws std::invalid_argument for invalid params.
+    explicit Navigation(const NavigationParams& params = default_navigation_params());
+
+    /// Starts a run at `level` (1, 2 or 3) from `prior`. Throws std::invalid_argument for a bad
+    /// level or a non-finite / non-positive prior.
+    void reset(int level, const NavPrior& prior);
+
+    /// Level 1 input (ignored at Levels 2 and 3). Returns false for non-finite truth.
+    bool on_truth(const SensorTruth& truth) noexcept;
+    /// Sensor inputs. Each returns false (and leaves the state untouched) for a message with a
+    /// non-finite field it would use. Fixes are queued and applied in the next step().
+    bool on_ahrs_depth(const dock::ahrs_depth_t& msg) noexcept;
+    bool on_dvl(const dock::dvl_t& msg) noexcept;
+    bool on_usbl(const dock::usbl_fix_t& msg) noexcept;
+
+    /// Propagates to t_s, applies queued fixes, and returns the estimate (valid until the next
+    /// call). Throws std::invalid_argument for a non-finite t_s or one before the previous step.
+    const dock::nav_estimate_t& step(double t_s);
+
+    const dock::nav_estimate_t& estimate() const noexcept { return est_; }
+    const NavStats& stats() const noexcept { return stats_; }
+    Eigen::Vector2d position() const noexcept { return p_; }
+    Eigen::Matrix2d position_cov() const noexcept { return P_; }
+    Eigen::Vector2d current() const noexcept { return c_; }
+    Eigen::Matrix2d current_cov() const noexcept { return Pc_; }
+    /// The gate threshold on the normalised innovation squared: -2 ln(1 - gate_probability).
+    double gate_threshold() const noexcept { return gate_; }
+
+    static constexpr int kHistory = 1024;    ///< dead-reckoning history entries (one per step)
+    static constexpr int kHeadings = 128;    ///< AHRS heading history entries
+    static constexpr int kPendingFixes = 4;  ///< fixes queued between two steps
+
+private:
+    struct HistoryEntry {
+        double t_s;
+        Eigen::Vector2d displacement;  // cumulative dead-reckoning displacement since reset [m]
+        Eigen::Matrix2d process_cov;   // cumulative process noise since reset [m^2]
+    };
+    struct HeadingEntry {
+        double t_s;
+        double heading_rad;
+    };
+
+    void step_truth(double t_s);
+    void step_filter(double t_s);
+    void apply_fix(const dock::usbl_fix_t& fix);
+    bool heading_at(double t_s, double& heading) const noexcept;
+    bool history_at(double t_s, const HistoryEntry*& entry) const noexcept;
+
+    NavigationParams params_;
+    double gate_ = 0.0;
+    int level_ = 1;
+    NavPrior prior_{};
+    bool started_ = false;
+    double t_last_s_ = 0.0;
+
+    // Level 1
+    bool has_truth_ = false;
+    SensorTruth truth_{};
+
+    // Levels 2, 3
+    Eigen::Vector2d p_ = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d P_ = Eigen::Matrix2d::Identity();
+    Eigen::Vector2d c_ = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d Pc_ = Eigen::Matrix2d::Identity();
+    Eigen::Vector2d disp_ = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d qsum_ = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d vel_d_ = Eigen::Vector2d::Zero();
+
+    bool has_heading_ = false;
+    double heading_rad_ = 0.0;
+    double yaw_rate_radps_ = 0.0;
+    double depth_m_ = 0.0;
+    bool has_bottom_ = false;
+    double bottom_t_s_ = 0.0;
+    double bottom_uv_[2] = {0.0, 0.0};
+    bool has_water_ = false;
+    double water_t_s_ = 0.0;
+    double water_uv_[2] = {0.0, 0.0};
+    double bottom_lost_since_s_ = 0.0;
+    bool bottom_lost_ = false;
+    double surge_mps_ = 0.0;
+    double sway_mps_ = 0.0;
+    double current_t_s_ = 0.0;
+
+    std::array<HistoryEntry, kHistory> history_{};
+    int hist_head_ = 0;   // index of the oldest entry
+    int hist_count_ = 0;
+    std::array<HeadingEntry, kHeadings> headings_{};
+    int head_head_ = 0;
+    int head_count_ = 0;
+    std::array<dock::usbl_fix_t, kPendingFixes> pending_{};
+    int pending_count_ = 0;
+
+    int consecutive_rejects_ = 0;
+    std::int32_t fixes_used_ = 0;
+    std::int32_t fixes_rejected_ = 0;
+    NavStats stats_{};
+    dock::nav_estimate_t est_{};
+};
+
+}  // namespace sil

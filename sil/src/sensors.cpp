@@ -1,0 +1,339 @@
+// Sensor models (see sensors.hpp and docs/sensing.md).
+#include "sil/sensors.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "sil/seed.hpp"
+
+namespace sil {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::int64_t to_utime(double t_s) noexcept { return static_cast<std::int64_t>(std::llround(t_s * 1e6)); }
+
+void require(bool ok, const std::string& what) {
+    if (!ok) {
+        throw std::invalid_argument("sensor parameters: " + what);
+    }
+}
+
+void require_nonneg(double v, const char* name) {
+    require(std::isfinite(v) && v >= 0.0, std::string(name) + " must be finite and >= 0 (got " + std::to_string(v) + ")");
+}
+
+void require_pos(double v, const char* name) {
+    require(std::isfinite(v) && v > 0.0, std::string(name) + " must be finite and > 0 (got " + std::to_string(v) + ")");
+}
+
+void require_prob(double v, const char* name) {
+    require(std::isfinite(v) && v >= 0.0 && v <= 1.0, std::string(name) + " must be in [0, 1] (got " + std::to_string(v) + ")");
+}
+
+// Rotation body -> {D}, ZYX Euler (roll phi, pitch theta, heading psi).
+Eigen::Matrix3d rot_nb(const double rpy[3]) {
+    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+std::int64_t period_steps(double rate_hz, double dt_s, const char* name) {
+    const double n = 1.0 / (rate_hz * dt_s);
+    const double n_round = std::round(n);
+    if (!(n_round >= 1.0) || std::fabs(n - n_round) > 1e-6 * n_round) {
+        throw std::invalid_argument(std::string("sensor suite: ") + name + " rate " + std::to_string(rate_hz) +
+                                    " Hz is not 1 / (n * dt) for a whole n >= 1 with dt = " + std::to_string(dt_s) + " s");
+    }
+    return static_cast<std::int64_t>(n_round);
+}
+
+}  // namespace
+
+double wrap_pi(double angle_rad) noexcept {
+    if (!std::isfinite(angle_rad)) {
+        return angle_rad;
+    }
+    double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
+    if (a < 0.0) {
+        a += 2.0 * kPi;
+    }
+    a -= kPi;
+    if (a >= kPi) {  // rounding at the upper edge
+        a -= 2.0 * kPi;
+    }
+    return a;
+}
+
+bool truth_is_finite(const SensorTruth& t) noexcept {
+    bool ok = std::isfinite(t.time_s);
+    for (int i = 0; i < 3; ++i) {
+        ok = ok && std::isfinite(t.pos_m[i]) && std::isfinite(t.rpy_rad[i]);
+    }
+    for (int i = 0; i < 6; ++i) {
+        ok = ok && std::isfinite(t.nu_ground[i]) && std::isfinite(t.nu_water[i]);
+    }
+    return ok;
+}
+
+SensorParams default_sensor_params() { return SensorParams{}; }
+
+void validate_sensor_params(const SensorParams& p) {
+    const UsblParams& u = p.usbl;
+    require_pos(u.rate_hz, "usbl.rate_hz");
+    require_nonneg(u.range_sigma_m, "usbl.range_sigma_m");
+    require_nonneg(u.range_sigma_per_m, "usbl.range_sigma_per_m");
+    require_nonneg(u.bearing_sigma_rad, "usbl.bearing_sigma_rad");
+    require_nonneg(u.elevation_sigma_rad, "usbl.elevation_sigma_rad");
+    require_pos(u.sound_speed_mps, "usbl.sound_speed_mps");
+    require_nonneg(u.min_range_m, "usbl.min_range_m");
+    require_pos(u.max_range_m, "usbl.max_range_m");
+    require(u.max_range_m > u.min_range_m, "usbl.max_range_m must exceed usbl.min_range_m");
+    require_prob(u.dropout_prob_base, "usbl.dropout_prob_base");
+    require_nonneg(u.dropout_prob_per_m, "usbl.dropout_prob_per_m");
+    require_prob(u.outlier_prob, "usbl.outlier_prob");
+    require_nonneg(u.outlier_range_min_m, "usbl.outlier_range_min_m");
+    require_nonneg(u.outlier_range_max_m, "usbl.outlier_range_max_m");
+    require(u.outlier_range_max_m >= u.outlier_range_min_m, "usbl.outlier_range_max_m must be >= usbl.outlier_range_min_m");
+    require_nonneg(u.outlier_bearing_min_rad, "usbl.outlier_bearing_min_rad");
+    require_nonneg(u.outlier_bearing_max_rad, "usbl.outlier_bearing_max_rad");
+    require(u.outlier_bearing_max_rad >= u.outlier_bearing_min_rad && u.outlier_bearing_max_rad <= kPi,
+            "usbl.outlier_bearing_max_rad must be in [usbl.outlier_bearing_min_rad, pi]");
+    const DvlParams& d = p.dvl;
+    require_pos(d.rate_hz, "dvl.rate_hz");
+    require_nonneg(d.bottom_sigma_mps, "dvl.bottom_sigma_mps");
+    require_nonneg(d.water_sigma_mps, "dvl.water_sigma_mps");
+    require_nonneg(d.altitude_sigma_m, "dvl.altitude_sigma_m");
+    require_nonneg(d.min_altitude_m, "dvl.min_altitude_m");
+    require_pos(d.max_altitude_m, "dvl.max_altitude_m");
+    require(d.max_altitude_m > d.min_altitude_m, "dvl.max_altitude_m must exceed dvl.min_altitude_m");
+    require(std::isfinite(d.seabed_depth_m), "dvl.seabed_depth_m must be finite");
+    const AhrsDepthParams& a = p.ahrs_depth;
+    require_pos(a.rate_hz, "ahrs_depth.rate_hz");
+    require_nonneg(a.heading_sigma_rad, "ahrs_depth.heading_sigma_rad");
+    require_nonneg(a.yaw_rate_sigma_radps, "ahrs_depth.yaw_rate_sigma_radps");
+    require_nonneg(a.depth_sigma_m, "ahrs_depth.depth_sigma_m");
+}
+
+// ---------------------------------------------------------------------------------------- USBL
+
+UsblModel::UsblModel(const UsblParams& params, std::uint64_t run_seed) : params_(params), rng_(run_seed, stream::usbl) {
+    SensorParams all;
+    all.usbl = params;
+    validate_sensor_params(all);
+}
+
+void UsblModel::reseed(std::uint64_t run_seed) noexcept {
+    rng_.reseed(run_seed, stream::usbl);
+    stats_ = UsblStats{};
+}
+
+double UsblModel::range_sigma_at(double range_m) const noexcept {
+    const double prop = params_.range_sigma_per_m * range_m;
+    return std::sqrt(params_.range_sigma_m * params_.range_sigma_m + prop * prop);
+}
+
+double UsblModel::dropout_prob_at(double range_m) const noexcept {
+    const double p = params_.dropout_prob_base + params_.dropout_prob_per_m * range_m;
+    return p < 0.0 ? 0.0 : (p > 1.0 ? 1.0 : p);
+}
+
+bool UsblModel::measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix) noexcept {
+    // Fixed number of draws per ping, whatever the branch: 2 uniforms (dropout, outlier),
+    // 3 normals (range, bearing, elevation), 4 uniforms (outlier magnitudes and signs).
+    const double u_drop = rng_.uniform();
+    const double u_out = rng_.uniform();
+    const double n_r = rng_.normal();
+    const double n_b = rng_.normal();
+    const double n_e = rng_.normal();
+    const double u_or = rng_.uniform();
+    const double u_ob = rng_.uniform();
+    const double u_sr = rng_.uniform();
+    const double u_sb = rng_.uniform();
+    ++stats_.pings;
+
+    if (!std::isfinite(t_s) || !truth_is_finite(truth)) {
+        ++stats_.dropouts;
+        return false;
+    }
+    // Transponder at the {D} origin, seen from the transceiver at the CG, in the body frame.
+    const Eigen::Vector3d rel_d(-truth.pos_m[0], -truth.pos_m[1], -truth.pos_m[2]);
+    const Eigen::Vector3d rel_b = rot_nb(truth.rpy_rad).transpose() * rel_d;
+    const double range = rel_b.norm();
+    if (range < params_.min_range_m || range > params_.max_range_m || u_drop < dropout_prob_at(range)) {
+        ++stats_.dropouts;
+        return false;
+    }
+    const double bearing = std::atan2(rel_b.y(), rel_b.x());
+    const double elevation = std::atan2(rel_b.z(), std::hypot(rel_b.x(), rel_b.y()));
+
+    double r_m = range + range_sigma_at(range) * n_r;
+    double b_m = bearing + params_.bearing_sigma_rad * n_b;
+    const double e_m = elevation + params_.elevation_sigma_rad * n_e;
+    const bool outlier = u_out < params_.outlier_prob;
+    if (outlier) {
+        const double er = params_.outlier_range_min_m + (params_.outlier_range_max_m - params_.outlier_range_min_m) * u_or;
+        const double eb = params_.outlier_bearing_min_rad +
+                          (params_.outlier_bearing_max_rad - params_.outlier_bearing_min_rad) * u_ob;
+        r_m += (u_sr < 0.5 ? -er : er);
+        b_m += (u_sb < 0.5 ? -eb : eb);
+        ++stats_.outliers;
+    }
+    r_m = std::fabs(r_m);  // a slant range is never negative
+    b_m = wrap_pi(b_m);
+
+    fix.utime_measured = to_utime(t_s);
+    fix.utime = to_utime(t_s + 2.0 * range / params_.sound_speed_mps);
+    fix.range_m = r_m;
+    fix.bearing_rad = b_m;
+    fix.elevation_rad = e_m;
+    const double h = r_m * std::cos(e_m);
+    fix.station_rel_x_m = h * std::cos(b_m);
+    fix.station_rel_y_m = h * std::sin(b_m);
+    fix.station_rel_z_m = r_m * std::sin(e_m);
+    fix.is_outlier = outlier ? 1 : 0;
+    return true;
+}
+
+// ----------------------------------------------------------------------------------------- DVL
+
+DvlModel::DvlModel(const DvlParams& params, std::uint64_t run_seed) : params_(params), rng_(run_seed, stream::dvl) {
+    SensorParams all;
+    all.dvl = params;
+    validate_sensor_params(all);
+}
+
+void DvlModel::reseed(std::uint64_t run_seed) noexcept { rng_.reseed(run_seed, stream::dvl); }
+
+void DvlModel::measure(double t_s, const SensorTruth& truth, dock::dvl_t& msg) noexcept {
+    double n[7];
+    for (double& v : n) {
+        v = rng_.normal();
+    }
+    msg.utime = std::isfinite(t_s) ? to_utime(t_s) : 0;
+    if (!std::isfinite(t_s) || !truth_is_finite(truth)) {
+        msg.bottom_valid = 0;
+        msg.water_valid = 0;
+        for (int i = 0; i < 3; ++i) {
+            msg.bottom_vel_mps[i] = 0.0;
+            msg.water_vel_mps[i] = 0.0;
+        }
+        msg.altitude_m = 0.0;
+        return;
+    }
+    // Flat seabed, DVL at the CG looking down: altitude = seabed depth - vehicle depth.
+    const double altitude = params_.seabed_depth_m - truth.pos_m[2];
+    const bool lock = altitude >= params_.min_altitude_m && altitude <= params_.max_altitude_m;
+    msg.bottom_valid = lock ? 1 : 0;
+    msg.water_valid = 1;
+    for (int i = 0; i < 3; ++i) {
+        msg.bottom_vel_mps[i] = lock ? truth.nu_ground[i] + params_.bottom_sigma_mps * n[i] : 0.0;
+        msg.water_vel_mps[i] = truth.nu_water[i] + params_.water_sigma_mps * n[3 + i];
+    }
+    msg.altitude_m = lock ? altitude + params_.altitude_sigma_m * n[6] : 0.0;
+}
+
+// ---------------------------------------------------------------------------------- AHRS/depth
+
+AhrsDepthModel::AhrsDepthModel(const AhrsDepthParams& params, std::uint64_t run_seed)
+    : params_(params), rng_(run_seed, stream::ahrs_depth) {
+    SensorParams all;
+    all.ahrs_depth = params;
+    validate_sensor_params(all);
+}
+
+void AhrsDepthModel::reseed(std::uint64_t run_seed) noexcept { rng_.reseed(run_seed, stream::ahrs_depth); }
+
+bool AhrsDepthModel::measure(double t_s, const SensorTruth& truth, dock::ahrs_depth_t& msg) noexcept {
+    const double n_h = rng_.normal();
+    const double n_r = rng_.normal();
+    const double n_d = rng_.normal();
+    if (!std::isfinite(t_s) || !truth_is_finite(truth)) {
+        return false;
+    }
+    msg.utime = to_utime(t_s);
+    msg.heading_rad = wrap_pi(truth.rpy_rad[2] + params_.heading_sigma_rad * n_h);
+    msg.yaw_rate_radps = truth.nu_ground[5] + params_.yaw_rate_sigma_radps * n_r;
+    msg.depth_m = truth.pos_m[2] + params_.depth_sigma_m * n_d;
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------- suite
+
+SensorSuite::SensorSuite(const SensorParams& params, double dt_s, std::uint64_t run_seed)
+    : params_(params),
+      dt_s_(dt_s),
+      usbl_period_(0),
+      dvl_period_(0),
+      ahrs_period_(0),
+      usbl_(params.usbl, run_seed),
+      dvl_(params.dvl, run_seed),
+      ahrs_(params.ahrs_depth, run_seed) {
+    validate_sensor_params(params);
+    if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+        throw std::invalid_argument("sensor suite: dt_s must be finite and > 0 (got " + std::to_string(dt_s) + ")");
+    }
+    usbl_period_ = period_steps(params.usbl.rate_hz, dt_s, "USBL");
+    dvl_period_ = period_steps(params.dvl.rate_hz, dt_s, "DVL");
+    ahrs_period_ = period_steps(params.ahrs_depth.rate_hz, dt_s, "AHRS/depth");
+    reset(run_seed);
+}
+
+void SensorSuite::reset(std::uint64_t run_seed) noexcept {
+    usbl_.reseed(run_seed);
+    dvl_.reseed(run_seed);
+    ahrs_.reseed(run_seed);
+    step_index_ = 0;
+    last_t_s_ = -INFINITY;
+    in_flight_head_ = 0;
+    in_flight_count_ = 0;
+    overflow_ = 0;
+    out_ = SensorOutputs{};
+}
+
+const SensorOutputs& SensorSuite::step(double t_s, const SensorTruth& truth) {
+    if (!std::isfinite(t_s) || t_s < last_t_s_) {
+        throw std::invalid_argument("sensor suite: step time " + std::to_string(t_s) +
+                                    " s is not finite or earlier than the previous step " + std::to_string(last_t_s_) + " s");
+    }
+    last_t_s_ = t_s;
+    out_.has_usbl = false;
+    out_.has_dvl = false;
+    out_.has_ahrs_depth = false;
+
+    if (step_index_ % ahrs_period_ == 0) {
+        out_.has_ahrs_depth = ahrs_.measure(t_s, truth, out_.ahrs_depth);
+    }
+    if (step_index_ % dvl_period_ == 0) {
+        dvl_.measure(t_s, truth, out_.dvl);
+        out_.has_dvl = true;
+    }
+    if (step_index_ % usbl_period_ == 0) {
+        dock::usbl_fix_t fix{};
+        if (usbl_.measure(t_s, truth, fix)) {
+            if (in_flight_count_ < kMaxInFlight) {
+                in_flight_[(in_flight_head_ + in_flight_count_) % kMaxInFlight] = fix;
+                ++in_flight_count_;
+            } else {
+                ++overflow_;
+            }
+        }
+    }
+    // Deliver the oldest fix whose travel time has elapsed (pings are in time order and the
+    // travel time changes by far less than a ping period, so the queue stays time ordered).
+    if (in_flight_count_ > 0 && in_flight_[in_flight_head_].utime <= to_utime(t_s)) {
+        out_.usbl = in_flight_[in_flight_head_];
+        out_.has_usbl = true;
+        in_flight_head_ = (in_flight_head_ + 1) % kMaxInFlight;
+        --in_flight_count_;
+    }
+    ++step_index_;
+    return out_;
+}
+
+}  // namespace sil
