@@ -1,0 +1,87 @@
+/**
+ * @file cross_track.h
+ * @brief Cross-track docking guidance (survey Section III-C, eq. 8; refs. [4], [39]): a PID on the
+ *        cross-track error with integral anti-windup (dock_pid.h; Fossen, ref. [40]).
+ *
+ *     e = y_B                                      (eq. 8)
+ *     u = PID(e)   with |ki*I| <= integral_limit_rad, |u| <= heading_limit_rad
+ *     psi_d = wrap(-u),   surge_ref = u_dock
+ *
+ * Sign: e > 0 (vehicle to starboard of the centre line) gives psi_d < 0, i.e. the vehicle turns
+ * back towards the line. The integral supplies the crab angle that holds the line in a cross
+ * current. The derivative is taken on the error difference at the fixed step dt_s (first step
+ * after reset: 0). Mode DOCK_MODE_CROSS_TRACK (DOCK_FLAG_MODE_CHANGED on the first valid step);
+ * DOCK_FLAG_INTEGRATOR_LIMITED / DOCK_FLAG_OUTPUT_SATURATED from the PID; DOCK_FLAG_PAST_STATION
+ * when x_B >= 0. Defaults: see docs/parameters-libdock-core.md for their derivation.
+ */
+#ifndef LIBDOCK_CROSS_TRACK_H
+#define LIBDOCK_CROSS_TRACK_H
+
+#include "libdock/dock_pid.h"
+#include "libdock/dock_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Marker stored in an initialised state (ASCII "XTRK"). */
+#define DOCK_CROSS_TRACK_INIT_MARKER 0x5854524Bu
+
+#define DOCK_CROSS_TRACK_DEFAULT_DT_S 0.1f               /**< default guidance step [s] (10 Hz) */
+#define DOCK_CROSS_TRACK_DEFAULT_KP_RAD_PER_M 0.18f      /**< default kp [rad/m] (about 1 / 5.5 m) */
+#define DOCK_CROSS_TRACK_DEFAULT_KI_RAD_PER_M_S 0.004f   /**< default ki [rad/(m s)] */
+#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M 0.3f     /**< default kd [rad s/m] */
+#define DOCK_CROSS_TRACK_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f /**< default |ki*I| limit [rad] (57 deg) */
+#define DOCK_CROSS_TRACK_DEFAULT_HEADING_LIMIT_RAD 1.04719755f /**< default |psi_d| limit [rad] (60 deg) */
+#define DOCK_CROSS_TRACK_MAX_HEADING_LIMIT_RAD 1.57079632679f  /**< largest accepted heading limit [rad] (90 deg) */
+
+/** Parameters. */
+typedef struct {
+    float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
+    float kp_rad_per_m;        /**< proportional gain [rad/m], >= 0; default 0.18 */
+    float ki_rad_per_m_s;      /**< integral gain [rad/(m s)], >= 0; default 0.004 */
+    float kd_rad_s_per_m;      /**< derivative gain [rad s/m], >= 0; default 0.3 */
+    float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
+    float heading_limit_rad;   /**< limit of |psi_d| [rad], 0 < limit <= pi/2; default pi/3 (60 deg) */
+} dock_cross_track_params_t;
+
+/** State (caller-owned; never points at the params). */
+typedef struct {
+    uint32_t init_marker;        /**< DOCK_CROSS_TRACK_INIT_MARKER once init/reset */
+    int32_t mode;                /**< dock_mode_t: DOCK_MODE_UNINIT or DOCK_MODE_CROSS_TRACK */
+    dock_pid_state_t pid;        /**< PID on e */
+    float last_heading_ref_rad;  /**< last valid heading reference [rad] (held by the safe output) */
+    uint8_t has_output;          /**< 1 after the first valid step */
+} dock_cross_track_state_t;
+
+/** Writes the defaults above. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_cross_track_default_params(dock_cross_track_params_t *params);
+
+/**
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt_s outside
+ *         (0, DOCK_MAX_DT_S], a negative gain or integral limit, heading_limit_rad outside (0, pi/2]).
+ */
+dock_status_t dock_cross_track_validate(const dock_cross_track_params_t *params);
+
+/** Validates params, then resets; on a validation error the marker is cleared. @return DOCK_OK; DOCK_E_NULL; the validate error. */
+dock_status_t dock_cross_track_init(dock_cross_track_state_t *state,
+                                    const dock_cross_track_params_t *params);
+
+/** Zeroes the PID, mode UNINIT, no held heading, marker set. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_cross_track_reset(dock_cross_track_state_t *state);
+
+/**
+ * One guidance step.
+ * @return DOCK_OK; DOCK_E_NULL (output written if not NULL); DOCK_E_STATE; the validate error;
+ *         DOCK_E_INPUT_NONFINITE / DOCK_E_INPUT_RANGE. On every error the safe output is written
+ *         and the state (PID included) is untouched.
+ */
+dock_status_t dock_cross_track_step(dock_cross_track_state_t *state,
+                                    const dock_cross_track_params_t *params,
+                                    const dock_input_t *input, dock_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_CROSS_TRACK_H */

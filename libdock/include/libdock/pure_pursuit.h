@@ -1,0 +1,78 @@
+/**
+ * @file pure_pursuit.h
+ * @brief Pure-pursuit docking guidance (survey Section III-A, eqs. 1-3; Coulter/Craig, ref. [36]).
+ *
+ * The vehicle steers towards the look-ahead point P_p = (x_B + dx, 0) on the station centre line
+ * (eq. 1), so (eqs. 2-3, read as in docs/conventions.md):
+ *
+ *     psi_d = atan2(0 - y_B, dx),   surge_ref = u_dock.
+ *
+ * No current compensation: it is the survey's baseline. Mode: DOCK_MODE_PURSUIT after the first
+ * valid step (that step sets DOCK_FLAG_MODE_CHANGED, UNINIT -> PURSUIT). DOCK_FLAG_PAST_STATION is
+ * set when x_B >= 0. Errors: see dock_pure_pursuit_step.
+ */
+#ifndef LIBDOCK_PURE_PURSUIT_H
+#define LIBDOCK_PURE_PURSUIT_H
+
+#include "libdock/dock_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Marker stored in an initialised state (ASCII "PPUR"). */
+#define DOCK_PURE_PURSUIT_INIT_MARKER 0x50505552u
+
+#define DOCK_PURE_PURSUIT_DEFAULT_DT_S 0.1f        /**< default guidance step [s] (10 Hz) */
+#define DOCK_PURE_PURSUIT_DEFAULT_LOOKAHEAD_M 5.5f /**< default dx [m]: COLA2's LOS look-ahead for Sparus II */
+
+/** Parameters. */
+typedef struct {
+    float dt_s;         /**< guidance step [s], 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 (not used by the law itself) */
+    float lookahead_m;  /**< look-ahead distance dx along the centre line [m], 0 < dx <= DOCK_MAX_ABS_POSITION_M; default 5.5 */
+} dock_pure_pursuit_params_t;
+
+/** State (caller-owned; never points at the params). */
+typedef struct {
+    uint32_t init_marker;        /**< DOCK_PURE_PURSUIT_INIT_MARKER once init/reset */
+    int32_t mode;                /**< dock_mode_t: DOCK_MODE_UNINIT or DOCK_MODE_PURSUIT */
+    float last_heading_ref_rad;  /**< last valid heading reference [rad] (held by the safe output) */
+    uint8_t has_output;          /**< 1 after the first valid step */
+} dock_pure_pursuit_state_t;
+
+/** Writes the defaults above. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_pure_pursuit_default_params(dock_pure_pursuit_params_t *params);
+
+/**
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE (dt_s or lookahead_m not finite);
+ *         DOCK_E_PARAM_RANGE (dt_s outside (0, DOCK_MAX_DT_S], lookahead_m <= 0 or too large).
+ */
+dock_status_t dock_pure_pursuit_validate(const dock_pure_pursuit_params_t *params);
+
+/**
+ * Validates params, then resets the state. On a validation error the state's marker is cleared
+ * (a later step returns DOCK_E_STATE).
+ * @return DOCK_OK; DOCK_E_NULL; the validate error.
+ */
+dock_status_t dock_pure_pursuit_init(dock_pure_pursuit_state_t *state,
+                                     const dock_pure_pursuit_params_t *params);
+
+/** Back to the state after init (mode UNINIT, no held heading), marker set. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_pure_pursuit_reset(dock_pure_pursuit_state_t *state);
+
+/**
+ * One guidance step.
+ * @return DOCK_OK; DOCK_E_NULL (output written if not NULL); DOCK_E_STATE (marker or mode
+ *         invalid); the validate error (params re-checked every step); DOCK_E_INPUT_NONFINITE /
+ *         DOCK_E_INPUT_RANGE (dock_input_check). On every error the safe output
+ *         (dock_safe_output) is written and the state is untouched.
+ */
+dock_status_t dock_pure_pursuit_step(dock_pure_pursuit_state_t *state,
+                                     const dock_pure_pursuit_params_t *params,
+                                     const dock_input_t *input, dock_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_PURE_PURSUIT_H */
