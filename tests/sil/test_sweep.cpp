@@ -1,0 +1,879 @@
+// Check suite of the sweep engine (sil/src/sweep.cpp): names and run keys, current-grid parsing,
+// the work list and its identity keying, the manifest and its mismatch errors, the results log
+// (torn and corrupt tails, truncation, resume), the thread pool, per-run logs and the command
+// line. Runs use the deterministic fake of sweep_fake_run.hpp, so the suite takes about a second.
+#include <unistd.h>
+#include <sys/stat.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <lcm/eventlog.h>
+
+#include "sil/sweep.hpp"
+#include "sweep_fake_run.hpp"
+
+#include <check.h>  // last: it defines a macro named fail
+
+namespace fs = std::filesystem;
+using sil::RunKey;
+using sil::SweepRequest;
+using sweep_test::fake_run;
+
+namespace {
+
+std::string make_tmpdir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string tmpl = std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/sil_sweep_test.XXXXXX";
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    ck_assert_ptr_nonnull(mkdtemp(buf.data()));
+    return std::string(buf.data());
+}
+
+struct TmpDir {
+    std::string path = make_tmpdir();
+    ~TmpDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    std::string sub(const std::string& name) const { return (fs::path(path) / name).string(); }
+};
+
+// 2 levels x 2 methods x (2 x 3) grid x 3 trials = 72 runs.
+SweepRequest small_request() {
+    SweepRequest r;
+    r.levels = {1, 3};
+    r.method_ids = {2, 5};
+    r.currents_u_mps = {-0.1, 0.1};
+    r.currents_v_mps = {-0.2, 0.0, 0.2};
+    r.trials = 3;
+    r.start_x_m = -40.0;
+    r.start_y_m = 0.0;
+    r.start_heading_rad = 0.0;
+    return r;
+}
+
+sil::SweepOptions quiet_options(const std::string& dir, unsigned jobs = 2) {
+    sil::SweepOptions o;
+    o.out_dir = dir;
+    o.jobs = jobs;
+    o.log = nullptr;
+    return o;
+}
+
+// Encoded bytes of a result with the wall time cleared: what must agree between two sweeps.
+std::vector<unsigned char> canonical(const dock::run_result_t& r) {
+    dock::run_result_t c = r;
+    c.wall_time_s = 0.0;
+    std::vector<unsigned char> b(static_cast<std::size_t>(c.getEncodedSize()));
+    c.encode(b.data(), 0, static_cast<int>(b.size()));
+    return b;
+}
+
+struct LogEvent {
+    int64_t eventnum;
+    int64_t timestamp;
+    std::string channel;
+    dock::run_result_t result;
+};
+
+// Reads a results log with LCM's own reader (independent of sil::scan_results_log).
+std::vector<LogEvent> read_with_lcm(const std::string& path) {
+    std::vector<LogEvent> out;
+    lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
+    ck_assert_msg(log != nullptr, "cannot open %s", path.c_str());
+    while (lcm_eventlog_event_t* ev = lcm_eventlog_read_next_event(log)) {
+        LogEvent e;
+        e.eventnum = ev->eventnum;
+        e.timestamp = ev->timestamp;
+        e.channel.assign(ev->channel, static_cast<std::size_t>(ev->channellen));
+        ck_assert_int_eq(e.result.decode(ev->data, 0, ev->datalen), ev->datalen);
+        out.push_back(e);
+        lcm_eventlog_free_event(ev);
+    }
+    lcm_eventlog_destroy(log);
+    return out;
+}
+
+std::map<RunKey, std::vector<unsigned char>> result_set(const std::string& path) {
+    std::map<RunKey, std::vector<unsigned char>> set;
+    for (const LogEvent& e : read_with_lcm(path)) {
+        bool inserted = set.emplace(sil::key_of(e.result), canonical(e.result)).second;
+        ck_assert_msg(inserted, "duplicate run %s in %s", sil::to_string(sil::key_of(e.result)).c_str(), path.c_str());
+    }
+    return set;
+}
+
+// The expected result set of a request: fake_run over every work item, computed without the engine.
+std::map<RunKey, std::vector<unsigned char>> expected_set(const SweepRequest& r) {
+    std::map<RunKey, std::vector<unsigned char>> set;
+    const std::size_t nv = r.currents_v_mps.size();
+    for (int level : r.levels) {
+        for (int m : r.method_ids) {
+            for (std::size_t iu = 0; iu < r.currents_u_mps.size(); ++iu) {
+                for (std::size_t iv = 0; iv < nv; ++iv) {
+                    for (int t = 0; t < r.trials; ++t) {
+                        sil::RunSpec s;
+                        s.level = level;
+                        s.method_id = m;
+                        s.current_x_mps = r.currents_u_mps[iu];
+                        s.current_y_mps = r.currents_v_mps[iv];
+                        s.current_index = static_cast<int>(iu * nv + iv);
+                        s.trial = t;
+                        s.start_x_m = r.start_x_m;
+                        s.start_y_m = r.start_y_m;
+                        s.start_heading_rad = r.start_heading_rad;
+                        set[RunKey{level, m, s.current_index, t}] = canonical(fake_run(s));
+                    }
+                }
+            }
+        }
+    }
+    return set;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+}
+
+// Byte offsets where each event of a results log starts (header: 4 sync + 8 + 8 + 4 + 4 bytes).
+std::vector<std::size_t> event_offsets(const std::string& bytes) {
+    std::vector<std::size_t> offs;
+    std::size_t p = 0;
+    auto be32 = [&](std::size_t at) {
+        return (static_cast<uint32_t>(static_cast<unsigned char>(bytes[at])) << 24) |
+               (static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 1])) << 16) |
+               (static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
+               static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 3]));
+    };
+    while (p + 28 <= bytes.size()) {
+        offs.push_back(p);
+        p += 28 + be32(p + 20) + be32(p + 24);
+    }
+    return offs;
+}
+
+int run_cli(std::vector<std::string> args, const sil::RunFunction& run = fake_run) {
+    std::vector<char*> argv;
+    static std::string prog = "dock-sweep";
+    argv.push_back(prog.data());
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    return sil::sweep_main(static_cast<int>(args.size() + 1), argv.data(), run);
+}
+
+}  // namespace
+
+// ---- names and keys -------------------------------------------------------------------------
+
+START_TEST(test_method_names) {
+    // design.md: ids 1..7 in the order below.
+    const char* names[] = {"pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path"};
+    for (int id = 1; id <= 7; ++id) {
+        const std::string name = sil::sweep_method_name(id);
+        ck_assert_str_eq(name.c_str(), names[id - 1]);
+        ck_assert_int_eq(sil::sweep_method_id(names[id - 1]), id);
+    }
+    for (int bad : {0, 8, -1}) {
+        bool threw = false;
+        try {
+            sil::sweep_method_name(bad);
+        } catch (const std::invalid_argument&) {
+            threw = true;
+        }
+        ck_assert_msg(threw, "method id %d accepted", bad);
+    }
+    bool threw = false;
+    try {
+        sil::sweep_method_id("PGCC");  // names are case-sensitive, as in libdock
+    } catch (const std::invalid_argument& e) {
+        threw = std::string(e.what()).find("sliding-path") != std::string::npos;  // lists the valid names
+    }
+    ck_assert(threw);
+}
+END_TEST
+
+START_TEST(test_run_key_parse) {
+    RunKey k = sil::parse_run_key("3:pgcc:40:7");
+    ck_assert(k == (RunKey{3, 2, 40, 7}));
+    ck_assert(sil::parse_run_key("1:5:0:0") == (RunKey{1, 5, 0, 0}));  // method by id
+    const std::string text = sil::to_string(RunKey{2, 7, 80, 49});
+    ck_assert_str_eq(text.c_str(), "2:sliding-path:80:49");
+    ck_assert(sil::parse_run_key(sil::to_string(RunKey{2, 7, 80, 49})) == (RunKey{2, 7, 80, 49}));
+    const char* bad[] = {"3:pgcc:40", "4:pgcc:0:0", "0:pgcc:0:0", "1:nope:0:0", "1:pgcc:-1:0", "1:pgcc:0:x", "", "1:8:0:0"};
+    for (const char* b : bad) {
+        bool threw = false;
+        try {
+            sil::parse_run_key(b);
+        } catch (const std::invalid_argument&) {
+            threw = true;
+        }
+        ck_assert_msg(threw, "'%s' accepted", b);
+    }
+    // ordering is lexicographic over (level, method, current index, trial)
+    ck_assert(RunKey({1, 7, 80, 49}) < RunKey({2, 1, 0, 0}));
+    ck_assert(RunKey({2, 1, 0, 5}) < RunKey({2, 1, 1, 0}));
+    ck_assert(!(RunKey({2, 1, 1, 0}) < RunKey({2, 1, 1, 0})));
+}
+END_TEST
+
+// ---- grid -----------------------------------------------------------------------------------
+
+START_TEST(test_axis_range) {
+    std::vector<double> a = sil::parse_current_axis("-0.4:0.4:0.1");
+    const double want[] = {-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4};  // the protocol axis
+    ck_assert_int_eq(a.size(), 9);
+    for (std::size_t i = 0; i < 9; ++i) {
+        ck_assert_msg(a[i] == want[i], "axis[%zu] = %.17g, want %.17g", i, a[i], want[i]);  // exact: rounded to 1e-9
+        ck_assert(!std::signbit(a[i]) || a[i] < 0);  // no -0
+    }
+    ck_assert(sil::parse_current_axis("protocol") == a);
+    ck_assert(sil::protocol_current_axis() == a);
+    std::vector<double> one = sil::parse_current_axis("0.2:0.2:0.1");
+    ck_assert_int_eq(one.size(), 1);
+    ck_assert(one[0] == 0.2);
+}
+END_TEST
+
+START_TEST(test_axis_list) {
+    std::vector<double> a = sil::parse_current_axis(" 0.1, -0.1 ");
+    ck_assert_int_eq(a.size(), 2);
+    ck_assert(a[0] == -0.1 && a[1] == 0.1);  // sorted ascending
+    ck_assert(sil::parse_current_axis("0.25")[0] == 0.25);
+    const char* bad[] = {"0:1:0.3", "1:0:0.1", "0:1:0", "0:1:-0.1", "a,b", "0.1,0.1", "6", "-5.5:0:0.5", "", "0.1,,0.2",
+                         "0:1", "nan", "inf"};
+    for (const char* b : bad) {
+        bool threw = false;
+        try {
+            sil::parse_current_axis(b);
+        } catch (const std::invalid_argument&) {
+            threw = true;
+        }
+        ck_assert_msg(threw, "axis '%s' accepted", b);
+    }
+}
+END_TEST
+
+// ---- work list ------------------------------------------------------------------------------
+
+START_TEST(test_protocol_count) {
+    SweepRequest p = sil::protocol_request();
+    // 9 x 9 currents x 50 trials x 7 methods x 3 levels = 81 * 50 * 7 * 3 = 4050 * 21 = 85,050.
+    ck_assert_int_eq(p.grid_size(), 81);
+    ck_assert_int_eq(p.run_count(), 85050);
+    ck_assert_int_eq(sil::make_work_list(p).size(), 85050);
+    ck_assert(p.start_x_m == -300.0 && p.start_y_m == 0.0 && p.start_heading_rad == 0.0);
+}
+END_TEST
+
+START_TEST(test_work_list_keys) {
+    SweepRequest r = small_request();
+    std::vector<sil::WorkItem> w = sil::make_work_list(r);
+    ck_assert_int_eq(w.size(), 72);  // 2 levels * 2 methods * 6 currents * 3 trials
+    std::set<RunKey> keys;
+    for (const sil::WorkItem& it : w) {
+        ck_assert(keys.insert(it.key).second);  // unique identities
+        // current_index = i_u * n_v + i_v with n_v = 3
+        int iu = it.key.current_index / 3, iv = it.key.current_index % 3;
+        ck_assert(it.current_x_mps == r.currents_u_mps[static_cast<std::size_t>(iu)]);
+        ck_assert(it.current_y_mps == r.currents_v_mps[static_cast<std::size_t>(iv)]);
+        sil::RunSpec s = sil::make_run_spec(r, it);
+        ck_assert_int_eq(s.level, it.key.level);
+        ck_assert_int_eq(s.method_id, it.key.method_id);
+        ck_assert_int_eq(s.current_index, it.key.current_index);
+        ck_assert_int_eq(s.trial, it.key.trial);
+        ck_assert(s.current_x_mps == it.current_x_mps && s.current_y_mps == it.current_y_mps);
+        ck_assert(s.start_x_m == -40.0 && s.log_path.empty());
+        ck_assert(s.dock_speed_mps == 0.0 && s.time_limit_s == 0.0);  // level defaults
+    }
+    // index 4 = (i_u 1, i_v 1): u_c 0.1, v_c 0.0
+    bool found = false;
+    for (const sil::WorkItem& it : w) {
+        if (it.key.current_index == 4) found = it.current_x_mps == 0.1 && it.current_y_mps == 0.0;
+    }
+    ck_assert(found);
+    // trial-major: the first 24 items are trial 0, the next 24 trial 1; Level 3 first in each.
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        ck_assert_int_eq(w[i].key.trial, static_cast<int>(i / 24));
+        ck_assert_int_eq(w[i].key.level, (i % 24) < 12 ? 3 : 1);
+    }
+}
+END_TEST
+
+START_TEST(test_request_validation) {
+    auto rejects = [](SweepRequest r, const char* what) {
+        bool threw = false;
+        try {
+            sil::make_work_list(r);
+        } catch (const std::invalid_argument&) {
+            threw = true;
+        }
+        ck_assert_msg(threw, "accepted: %s", what);
+    };
+    SweepRequest r = small_request();
+    r.levels = {};
+    rejects(r, "no levels");
+    r = small_request();
+    r.levels = {1, 4};
+    rejects(r, "level 4");
+    r = small_request();
+    r.levels = {2, 2};
+    rejects(r, "repeated level");
+    r = small_request();
+    r.method_ids = {3, 3};
+    rejects(r, "repeated method");
+    r = small_request();
+    r.method_ids = {0};
+    rejects(r, "method 0");
+    r = small_request();
+    r.currents_v_mps = {0.2, 0.1};
+    rejects(r, "descending axis");
+    r = small_request();
+    r.currents_u_mps = {};
+    rejects(r, "empty axis");
+    r = small_request();
+    r.trials = 0;
+    rejects(r, "0 trials");
+    r = small_request();
+    r.start_x_m = NAN;
+    rejects(r, "NaN start");
+}
+END_TEST
+
+// ---- manifest -------------------------------------------------------------------------------
+
+START_TEST(test_manifest_roundtrip) {
+    SweepRequest r = small_request();
+    r.start_heading_rad = 0.5;
+    std::string json = sil::manifest_json(r);
+    ck_assert(json == sil::manifest_json(r));  // deterministic
+    SweepRequest back = sil::parse_manifest(json);
+    ck_assert(sil::request_differences(back, r).empty());
+    ck_assert(back.levels == r.levels && back.method_ids == r.method_ids && back.trials == r.trials);
+    ck_assert(back.currents_u_mps == r.currents_u_mps && back.currents_v_mps == r.currents_v_mps);
+    ck_assert(back.start_heading_rad == 0.5);
+    ck_assert(json.find("\"run_count\": 72") != std::string::npos);
+    ck_assert(json.find("\"methods\": [\"pgcc\", \"touchdown\"]") != std::string::npos);
+
+    SweepRequest other = r;
+    other.trials = 4;
+    other.currents_v_mps = {0.0};
+    std::vector<std::string> d = sil::request_differences(r, other);
+    ck_assert_int_eq(d.size(), 2);
+    ck_assert(d[0].find("currents v_c") == 0);
+    ck_assert(d[1] == "trials: manifest 3, request 4");
+
+    const char* broken[] = {"", "{", "[]", "{\"format\": \"other\"}",
+                            "{\"format\": \"libdock-sweep-manifest\", \"manifest_version\": 2}"};
+    for (const char* b : broken) {
+        bool threw = false;
+        try {
+            sil::parse_manifest(b);
+        } catch (const std::invalid_argument&) {
+            threw = true;
+        }
+        ck_assert_msg(threw, "manifest '%s' accepted", b);
+    }
+    // a manifest whose run_count disagrees with its own request is refused
+    std::string bad = json;
+    bad.replace(bad.find("\"run_count\": 72"), 15, "\"run_count\": 73");
+    bool threw = false;
+    try {
+        sil::parse_manifest(bad);
+    } catch (const std::invalid_argument& e) {
+        threw = std::string(e.what()).find("run_count") != std::string::npos;
+    }
+    ck_assert(threw);
+}
+END_TEST
+
+START_TEST(test_manifest_mismatch_error) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("sweep");
+    SweepRequest r = small_request();
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir), fake_run);
+    ck_assert_int_eq(s.remaining, 0);
+    const std::string log_before = read_file(dir + "/results.lcmlog");
+
+    SweepRequest other = r;
+    other.trials = 2;
+    std::string msg;
+    try {
+        sil::run_sweep(other, quiet_options(dir), fake_run);
+    } catch (const sil::ManifestMismatch& e) {
+        msg = e.what();
+    }
+    ck_assert_msg(msg.find("different sweep") != std::string::npos, "message: %s", msg.c_str());
+    ck_assert_msg(msg.find("trials: manifest 3, request 2") != std::string::npos, "message: %s", msg.c_str());
+    ck_assert_msg(msg.find("--force-new") != std::string::npos, "message: %s", msg.c_str());
+    ck_assert(read_file(dir + "/results.lcmlog") == log_before);  // untouched
+
+    // --force-new moves the old files aside and runs the new request
+    sil::SweepOptions o = quiet_options(dir);
+    o.force_new = true;
+    s = sil::run_sweep(other, o, fake_run);
+    ck_assert_int_eq(s.resumed, 0);
+    ck_assert_int_eq(s.executed, 48);
+    ck_assert(read_file(dir + "/results.lcmlog.old") == log_before);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(other));
+
+    // a corrupt manifest is a mismatch too, and so is a results log without a manifest
+    write_file(dir + "/manifest.json", "{ not json");
+    msg.clear();
+    try {
+        sil::run_sweep(other, quiet_options(dir), fake_run);
+    } catch (const sil::ManifestMismatch& e) {
+        msg = e.what();
+    }
+    ck_assert_msg(msg.find("cannot be read as a sweep manifest") != std::string::npos, "message: %s", msg.c_str());
+    fs::remove(dir + "/manifest.json");
+    msg.clear();
+    try {
+        sil::run_sweep(other, quiet_options(dir), fake_run);
+    } catch (const sil::ManifestMismatch& e) {
+        msg = e.what();
+    }
+    ck_assert_msg(msg.find("without manifest.json") != std::string::npos, "message: %s", msg.c_str());
+}
+END_TEST
+
+// ---- the engine and the results log ---------------------------------------------------------
+
+START_TEST(test_full_sweep_and_rerun) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("a");
+    SweepRequest r = small_request();
+    std::atomic<int> calls{0};
+    auto counting = [&](const sil::RunSpec& s) {
+        ++calls;
+        return fake_run(s);
+    };
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir), counting);
+    ck_assert_int_eq(s.total, 72);
+    ck_assert_int_eq(s.executed, 72);
+    ck_assert_int_eq(s.resumed, 0);
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert(s.error.empty());
+    ck_assert_int_eq(calls.load(), 72);
+    std::size_t n_outcomes = 0;
+    for (const auto& kv : s.outcomes) n_outcomes += kv.second;
+    ck_assert_int_eq(n_outcomes, 72);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));
+    ck_assert(sil::parse_manifest(read_file(dir + "/manifest.json")).trials == 3);
+
+    // event numbers and timestamps are the completion sequence 0, 1, 2, ... on RUN_RESULT
+    std::vector<LogEvent> ev = read_with_lcm(dir + "/results.lcmlog");
+    ck_assert_int_eq(ev.size(), 72);
+    for (std::size_t i = 0; i < ev.size(); ++i) {
+        ck_assert_int_eq(ev[i].eventnum, static_cast<int64_t>(i));
+        ck_assert_int_eq(ev[i].timestamp, static_cast<int64_t>(i));
+        ck_assert_str_eq(ev[i].channel.c_str(), "RUN_RESULT");
+    }
+    // the engine's own reader agrees with LCM's
+    sil::ResultsLogScan scan = sil::scan_results_log(dir + "/results.lcmlog");
+    ck_assert(scan.problem.empty());
+    ck_assert_int_eq(scan.valid_events, 72);
+    ck_assert_int_eq(scan.valid_bytes, scan.file_bytes);
+
+    // re-running the same request runs nothing and leaves the log byte for byte as it was
+    const std::string before = read_file(dir + "/results.lcmlog");
+    calls = 0;
+    s = sil::run_sweep(r, quiet_options(dir), counting);
+    ck_assert_int_eq(s.resumed, 72);
+    ck_assert_int_eq(s.executed, 0);
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert_int_eq(calls.load(), 0);
+    ck_assert(read_file(dir + "/results.lcmlog") == before);
+}
+END_TEST
+
+START_TEST(test_jobs_give_same_results) {
+    TmpDir tmp;
+    SweepRequest r = small_request();
+    std::atomic<int> inits{0}, cleanups{0};
+    sil::SweepOptions o1 = quiet_options(tmp.sub("one"), 1);
+    sil::SweepOptions o4 = quiet_options(tmp.sub("four"), 4);
+    o4.thread_init = [&] { ++inits; };
+    o4.thread_cleanup = [&] { ++cleanups; };
+    sil::run_sweep(r, o1, fake_run);
+    sil::run_sweep(r, o4, fake_run);
+    ck_assert_int_eq(inits.load(), 4);  // every worker thread calls the per-thread hooks once
+    ck_assert_int_eq(cleanups.load(), 4);
+    ck_assert(result_set(tmp.sub("one") + "/results.lcmlog") == result_set(tmp.sub("four") + "/results.lcmlog"));
+}
+END_TEST
+
+START_TEST(test_stop_and_resume) {
+    TmpDir tmp;
+    SweepRequest r = small_request();
+    std::atomic<bool> stop{false};
+    std::atomic<int> calls{0};
+    std::mutex mu;
+    std::set<RunKey> seen;
+    auto stopping = [&](const sil::RunSpec& s) {
+        if (++calls == 20) stop = true;  // ask to stop after the 20th run has started
+        std::lock_guard<std::mutex> g(mu);
+        seen.insert(RunKey{s.level, s.method_id, s.current_index, s.trial});
+        return fake_run(s);
+    };
+    sil::SweepOptions o = quiet_options(tmp.sub("resumed"), 2);
+    o.stop = &stop;
+    sil::SweepSummary s = sil::run_sweep(r, o, stopping);
+    ck_assert(s.stopped);
+    ck_assert_int_ge(s.executed, 20);  // runs already started finish and are written
+    ck_assert_int_le(s.executed, 21);
+    ck_assert_int_eq(s.remaining, 72 - s.executed);
+    const std::size_t first = s.executed;
+
+    // resume: only the missing runs are executed
+    std::set<RunKey> first_keys = seen;
+    seen.clear();
+    calls = 0;
+    stop = false;
+    o.stop = nullptr;
+    s = sil::run_sweep(r, o, stopping);
+    ck_assert_int_eq(s.resumed, first);
+    ck_assert_int_eq(s.executed, 72 - first);
+    ck_assert_int_eq(s.remaining, 0);
+    for (const RunKey& k : seen) ck_assert_msg(first_keys.count(k) == 0, "run %s ran twice", sil::to_string(k).c_str());
+    ck_assert_int_eq(first_keys.size() + seen.size(), 72);
+
+    sil::run_sweep(r, quiet_options(tmp.sub("straight"), 2), fake_run);
+    ck_assert(result_set(tmp.sub("resumed") + "/results.lcmlog") == result_set(tmp.sub("straight") + "/results.lcmlog"));
+    // event numbers continue across the resume
+    std::vector<LogEvent> ev = read_with_lcm(tmp.sub("resumed") + "/results.lcmlog");
+    for (std::size_t i = 0; i < ev.size(); ++i) ck_assert_int_eq(ev[i].eventnum, static_cast<int64_t>(i));
+}
+END_TEST
+
+// Cuts the log of a finished sweep, resumes, and checks what was dropped and re-done.
+static void check_cut_and_resume(std::size_t keep_events, std::size_t extra_bytes, const char* problem_word) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    const std::string log = dir + "/results.lcmlog";
+    SweepRequest r = small_request();
+    sil::run_sweep(r, quiet_options(dir), fake_run);
+    const std::string full = read_file(log);
+    std::vector<std::size_t> offs = event_offsets(full);
+    ck_assert_int_eq(offs.size(), 72);
+    ck_assert_int_eq(offs[0], 0);
+    // keep `keep_events` whole events plus `extra_bytes` of the next one
+    const std::size_t cut = offs[keep_events] + extra_bytes;
+    write_file(log, full.substr(0, cut));
+
+    sil::ResultsLogScan scan = sil::scan_results_log(log);
+    ck_assert_int_eq(scan.valid_events, static_cast<int64_t>(keep_events));
+    ck_assert_int_eq(scan.valid_bytes, static_cast<int64_t>(offs[keep_events]));
+    ck_assert_int_eq(scan.file_bytes, static_cast<int64_t>(cut));
+    if (extra_bytes == 0) {
+        ck_assert(scan.problem.empty());
+    } else {
+        ck_assert_msg(scan.problem.find(problem_word) != std::string::npos, "problem: %s", scan.problem.c_str());
+        ck_assert_msg(scan.problem.find("at byte " + std::to_string(offs[keep_events])) != std::string::npos,
+                      "problem: %s", scan.problem.c_str());
+    }
+
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir), fake_run);
+    ck_assert_int_eq(s.truncated_bytes, static_cast<int64_t>(extra_bytes));
+    ck_assert_int_eq(s.resumed, keep_events);
+    ck_assert_int_eq(s.executed, 72 - keep_events);
+    ck_assert_int_eq(s.remaining, 0);
+    sil::ResultsLogScan after = sil::scan_results_log(log);
+    ck_assert(after.problem.empty());
+    ck_assert_int_eq(after.valid_events, 72);
+    ck_assert(full.compare(0, offs[keep_events], read_file(log), 0, offs[keep_events]) == 0);  // kept prefix intact
+    ck_assert(result_set(log) == expected_set(r));
+}
+
+START_TEST(test_torn_tail_mid_payload) {
+    // the last event cut in its payload: 71 kept, the torn bytes dropped, 1 run re-done
+    check_cut_and_resume(71, 28 + 10 + 40, "torn event (");
+}
+END_TEST
+
+START_TEST(test_torn_tail_mid_header) {
+    check_cut_and_resume(50, 13, "torn event header (13 of 28 bytes)");
+}
+END_TEST
+
+START_TEST(test_clean_cut_between_events) {
+    check_cut_and_resume(30, 0, "");
+}
+END_TEST
+
+START_TEST(test_corrupt_event_in_the_middle) {
+    // a bad sync word at event 40: reading stops there; events 40..71 are dropped and re-run
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    const std::string log = dir + "/results.lcmlog";
+    SweepRequest r = small_request();
+    sil::run_sweep(r, quiet_options(dir), fake_run);
+    std::string bytes = read_file(log);
+    std::vector<std::size_t> offs = event_offsets(bytes);
+    bytes[offs[40]] = 0x00;
+    write_file(log, bytes);
+    sil::ResultsLogScan scan = sil::scan_results_log(log);
+    ck_assert_int_eq(scan.valid_events, 40);
+    ck_assert_msg(scan.problem.find("bad sync word at byte " + std::to_string(offs[40])) != std::string::npos, "%s",
+                  scan.problem.c_str());
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir), fake_run);
+    ck_assert_int_eq(s.resumed, 40);
+    ck_assert_int_eq(s.executed, 32);
+    ck_assert_int_eq(s.truncated_bytes, static_cast<int64_t>(bytes.size() - offs[40]));
+    ck_assert(result_set(log) == expected_set(r));
+
+    // an event whose payload is not a run_result_t (wrong type hash) is corrupt too
+    bytes = read_file(log);
+    offs = event_offsets(bytes);
+    bytes[offs[60] + 28 + 10] ^= 0x5A;  // first byte of the payload's 8-byte fingerprint
+    write_file(log, bytes);
+    scan = sil::scan_results_log(log);
+    ck_assert_int_eq(scan.valid_events, 60);
+    ck_assert_msg(scan.problem.find("does not decode") != std::string::npos, "%s", scan.problem.c_str());
+}
+END_TEST
+
+START_TEST(test_foreign_run_in_log) {
+    // a log event whose run is not in the request (e.g. a log copied from another sweep) is an error
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    SweepRequest r = small_request();
+    sil::run_sweep(r, quiet_options(dir), fake_run);
+    SweepRequest bigger = r;
+    bigger.trials = 5;
+    sil::run_sweep(bigger, quiet_options(tmp.sub("big")), fake_run);
+    // put the bigger sweep's log under the small sweep's manifest
+    fs::copy_file(tmp.sub("big") + "/results.lcmlog", dir + "/results.lcmlog", fs::copy_options::overwrite_existing);
+    std::string msg;
+    try {
+        sil::run_sweep(r, quiet_options(dir), fake_run);
+    } catch (const sil::ManifestMismatch& e) {
+        msg = e.what();
+    }
+    ck_assert_msg(msg.find("not part of this sweep") != std::string::npos, "message: %s", msg.c_str());
+}
+END_TEST
+
+START_TEST(test_run_error_stops_and_resumes) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    SweepRequest r = small_request();
+    auto failing = [](const sil::RunSpec& s) {
+        if (s.level == 1 && s.method_id == 5 && s.current_index == 2 && s.trial == 1) {
+            throw std::runtime_error("plant blew up");
+        }
+        return fake_run(s);
+    };
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir, 1), failing);
+    ck_assert_str_eq(s.error.c_str(), "run 1:touchdown:2:1: plant blew up");
+    ck_assert_int_gt(s.remaining, 0);
+    ck_assert_int_eq(s.executed + s.remaining, 72);
+    // the finished runs were kept; a run with a working function completes the sweep
+    s = sil::run_sweep(r, quiet_options(dir, 2), fake_run);
+    ck_assert(s.error.empty());
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));
+
+    // a run function that answers with the wrong identity is refused
+    auto wrong = [](const sil::RunSpec& s) {
+        sil::RunSpec t = s;
+        t.trial = s.trial + 100;
+        return fake_run(t);
+    };
+    s = sil::run_sweep(r, quiet_options(tmp.sub("w"), 1), wrong);
+    ck_assert_msg(s.error.find("returned run") != std::string::npos, "%s", s.error.c_str());
+    ck_assert_int_eq(s.executed, 0);
+}
+END_TEST
+
+START_TEST(test_per_run_logs) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    SweepRequest r = small_request();
+    sil::SweepOptions o = quiet_options(dir);
+    o.log_failures = true;
+    o.log_runs = {RunKey{3, 2, 5, 2}};
+    std::atomic<int> calls{0};
+    auto counting = [&](const sil::RunSpec& s) {
+        ++calls;
+        return fake_run(s);
+    };
+    sil::SweepSummary s = sil::run_sweep(r, o, counting);
+    ck_assert_int_eq(s.remaining, 0);
+    // expected logs: every non-docked run, plus 3:pgcc:5:2
+    std::set<std::string> want;
+    for (const sil::WorkItem& w : sil::make_work_list(r)) {
+        dock::run_result_t res = fake_run(sil::make_run_spec(r, w));
+        if (res.outcome != 0 || w.key == RunKey{3, 2, 5, 2}) want.insert(sil::run_log_path(dir, w.key));
+    }
+    std::set<std::string> got;
+    for (const auto& e : fs::directory_iterator(dir + "/runs")) got.insert(e.path().string());
+    ck_assert(got == want);
+    ck_assert(sil::run_log_path(dir, RunKey{3, 2, 5, 2}) == dir + "/runs/L3_pgcc_c5_t2.lcmlog");
+    // each failure ran twice (once more with its log), except the explicitly logged run
+    std::size_t failures = 0;
+    for (const auto& kv : s.outcomes) failures += kv.first != 0 ? kv.second : 0;
+    bool logged_run_failed = fake_run(sil::make_run_spec(r, sil::WorkItem{RunKey{3, 2, 5, 2},
+                                                                            r.currents_u_mps[1], r.currents_v_mps[2]}))
+                                 .outcome != 0;
+    ck_assert_int_eq(calls.load(), static_cast<int>(72 + failures - (logged_run_failed ? 1 : 0)));
+    ck_assert_int_gt(failures, 0);  // the fake's ~40% failure rate: the option was exercised
+    // the per-run log holds the run's result
+    std::vector<LogEvent> ev = read_with_lcm(sil::run_log_path(dir, RunKey{3, 2, 5, 2}));
+    ck_assert_int_eq(ev.size(), 1);
+    ck_assert(sil::key_of(ev[0].result) == (RunKey{3, 2, 5, 2}));
+
+    // a --log-run outside the request is refused
+    sil::SweepOptions bad = quiet_options(tmp.sub("b"));
+    bad.log_runs = {RunKey{2, 2, 0, 0}};
+    bool threw = false;
+    try {
+        sil::run_sweep(r, bad, fake_run);
+    } catch (const std::invalid_argument&) {
+        threw = true;
+    }
+    ck_assert(threw);
+}
+END_TEST
+
+START_TEST(test_directory_lock) {
+    // a second sweep on a directory that one is working in is refused
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    SweepRequest r = small_request();
+    std::atomic<int> refused{0};
+    std::atomic<bool> tried{false};
+    auto nested = [&](const sil::RunSpec& s) {
+        if (!tried.exchange(true)) {
+            try {
+                sil::run_sweep(r, quiet_options(dir), fake_run);
+            } catch (const std::runtime_error& e) {
+                if (std::string(e.what()).find("another dock-sweep") != std::string::npos) ++refused;
+            }
+        }
+        return fake_run(s);
+    };
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir, 1), nested);
+    ck_assert_int_eq(refused.load(), 1);
+    ck_assert_int_eq(s.remaining, 0);
+}
+END_TEST
+
+// ---- the command line -----------------------------------------------------------------------
+
+START_TEST(test_cli_errors) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("cli");
+    ck_assert_int_eq(run_cli({"--help"}), 0);
+    ck_assert_int_eq(run_cli({"--trials", "1"}), 2);                                  // no --out
+    ck_assert_int_eq(run_cli({"--out", dir}), 2);                                      // no trials / --full
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--bogus"}), 2);           // unknown option
+    ck_assert_int_eq(run_cli({"--out", dir, "--full", "--trials", "2"}), 2);            // --full fixes trials
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "0"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "two"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--levels", "1,4"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--methods", "pgcc,nope"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--grid", "0:1:0.3"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--start", "-40,0"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--start", "-40,0,200"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--jobs", "0"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--log-run", "1:pgcc:0"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--log-failures=yes"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials"}), 2);                          // missing value
+    ck_assert(!fs::exists(dir));  // nothing was created by a refused command
+}
+END_TEST
+
+START_TEST(test_cli_sweep_resume_mismatch) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("cli");
+    std::vector<std::string> cmd = {"--out", dir, "--levels", "2", "--methods", "pure-pursuit,sideslip",
+                                    "--grid", "-0.1:0.1:0.1", "--trials=2", "--start", "-40,0,0", "--jobs", "2",
+                                    "--quiet"};
+    ck_assert_int_eq(run_cli(cmd), 0);
+    SweepRequest r;
+    r.levels = {2};
+    r.method_ids = {1, 6};
+    r.currents_u_mps = r.currents_v_mps = {-0.1, 0.0, 0.1};
+    r.trials = 2;
+    r.start_x_m = -40.0;
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));  // 1 * 2 * 9 * 2 = 36 runs
+    ck_assert_int_eq(result_set(dir + "/results.lcmlog").size(), 36);
+    ck_assert_int_eq(run_cli(cmd), 0);  // resume of a finished sweep: nothing to do
+    ck_assert_int_eq(result_set(dir + "/results.lcmlog").size(), 36);
+    std::vector<std::string> other = cmd;
+    other[8] = "--trials=3";
+    ck_assert_int_eq(run_cli(other), 3);  // manifest mismatch
+    other.push_back("--force-new");
+    ck_assert_int_eq(run_cli(other), 0);
+    ck_assert_int_eq(result_set(dir + "/results.lcmlog").size(), 54);
+    // a run error gives exit code 1
+    auto failing = [](const sil::RunSpec&) -> dock::run_result_t { throw std::runtime_error("no plant"); };
+    ck_assert_int_eq(run_cli({"--out", tmp.sub("f"), "--trials", "1", "--levels", "1", "--methods", "pgcc", "--grid",
+                              "0", "--quiet"},
+                             failing),
+                     1);
+}
+END_TEST
+
+static Suite* sweep_suite() {
+    Suite* s = suite_create("sweep");
+    struct {
+        const char* name;
+        const TTest* test;
+    } cases[] = {
+        {"method_names", test_method_names},
+        {"run_key_parse", test_run_key_parse},
+        {"axis_range", test_axis_range},
+        {"axis_list", test_axis_list},
+        {"protocol_count", test_protocol_count},
+        {"work_list_keys", test_work_list_keys},
+        {"request_validation", test_request_validation},
+        {"manifest_roundtrip", test_manifest_roundtrip},
+        {"manifest_mismatch_error", test_manifest_mismatch_error},
+        {"full_sweep_and_rerun", test_full_sweep_and_rerun},
+        {"jobs_give_same_results", test_jobs_give_same_results},
+        {"stop_and_resume", test_stop_and_resume},
+        {"torn_tail_mid_payload", test_torn_tail_mid_payload},
+        {"torn_tail_mid_header", test_torn_tail_mid_header},
+        {"clean_cut_between_events", test_clean_cut_between_events},
+        {"corrupt_event_in_the_middle", test_corrupt_event_in_the_middle},
+        {"foreign_run_in_log", test_foreign_run_in_log},
+        {"run_error_stops_and_resumes", test_run_error_stops_and_resumes},
+        {"per_run_logs", test_per_run_logs},
+        {"directory_lock", test_directory_lock},
+        {"cli_errors", test_cli_errors},
+        {"cli_sweep_resume_mismatch", test_cli_sweep_resume_mismatch},
+    };
+    for (const auto& c : cases) {
+        TCase* tc = tcase_create(c.name);
+        tcase_set_timeout(tc, 60);
+        tcase_add_test(tc, c.test);
+        suite_add_tcase(s, tc);
+    }
+    return s;
+}
+
+int main() {
+    SRunner* sr = srunner_create(sweep_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
