@@ -1,0 +1,51 @@
+// The vehicle computer's guidance stage: the only SIL part that talks to libdock (its .cpp is the
+// only SIL file that includes a libdock header). It builds the law of a method with libdock's
+// defaults (dock_law_default_params + init), converts each dock::nav_estimate_t to the law's
+// float dock_input_t in one place (double -> float), runs dock_law_step at the guidance rate and
+// returns the result as a dock::guidance_ref_t (method, mode, flags, status, references).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <dock/guidance_ref_t.hpp>
+#include <dock/nav_estimate_t.hpp>
+
+namespace sil {
+
+struct GuidanceConfig {
+    int method_id = 0;                 ///< dock_method_t 1..7
+    double dt_s = 0.1;                 ///< guidance period (10 Hz) [s]
+    double dock_speed_mps = 1.0;       ///< u_dock given to the law every step [m/s], > 0
+    double yaw_rate_max_radps = 0.2;   ///< r_max of the low-level controller, given to the touchdown law [rad/s]
+};
+
+class GuidanceAdapter {
+public:
+    /// Builds and initialises the law. Throws std::invalid_argument for an unknown method, a bad
+    /// period / speed / r_max, or parameters libdock refuses (the message names the status).
+    explicit GuidanceAdapter(const GuidanceConfig& config);
+    ~GuidanceAdapter();
+    GuidanceAdapter(const GuidanceAdapter&) = delete;
+    GuidanceAdapter& operator=(const GuidanceAdapter&) = delete;
+
+    /// One law step on the estimate; the reference is stamped with nav.utime. A step that libdock
+    /// rejects returns its safe output with the (negative) status and DOCK_FLAG_INPUT_INVALID.
+    dock::guidance_ref_t step(const dock::nav_estimate_t& nav);
+
+    /// Resets the law's integrators and phase.
+    void reset();
+
+    const GuidanceConfig& config() const;
+
+    /// Method name of an id 1..7 ("pure-pursuit", ...); throws std::invalid_argument otherwise.
+    static std::string method_name(int method_id);
+    /// Method id of a name; throws std::invalid_argument listing the valid names.
+    static int method_id(const std::string& name);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sil
