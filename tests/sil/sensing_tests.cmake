@@ -1,2 +1,3 @@
 # Check suites of the sensors, RNG / seeds and navigation (engineer S2).
 sil_add_check_test(test_rng ${CMAKE_CURRENT_SOURCE_DIR}/test_rng.cpp)
+sil_add_check_test(test_sensors ${CMAKE_CURRENT_SOURCE_DIR}/test_sensors.cpp)
