@@ -96,6 +96,8 @@ def small_sweep(tmp_path):
                                                thruster_impulse_ns=5.0, **common))
                     else:
                         msgs.append(result_msg(outcome=2, mouth_crossed=0, throat_crossed=0, **common))
-    manifest = {"levels": [1], "methods": ["pure-pursuit", "pgcc"],
-                "current_grid": {"x_mps": cur, "y_mps": cur}, "trials": 2}
+    # the keys dock-sweep writes (sil/src/sweep.cpp manifest_json)
+    manifest = {"format": "libdock-sweep-manifest", "manifest_version": 1, "levels": [1],
+                "methods": ["pure-pursuit", "pgcc"], "method_ids": [1, 2], "currents_u_mps": cur,
+                "currents_v_mps": cur, "trials": 2, "run_count": 36, "results_log": "results.lcmlog"}
     return write_sweep(tmp_path / "sweep", msgs, manifest)

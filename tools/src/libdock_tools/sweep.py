@@ -86,7 +86,8 @@ def _axis(values):
 def grid_from_manifest(manifest):
     """(u_values, v_values) of the current grid named in the manifest, or None.
 
-    Accepted forms: "current_grid": {"x_mps": [...], "y_mps": [...]} (also keys "x"/"y", "u"/"v");
+    Accepted forms: "currents_u_mps" + "currents_v_mps" (dock-sweep's manifest, docs/sweep.md);
+    "current_grid": {"x_mps": [...], "y_mps": [...]} (also keys "x"/"y", "u"/"v");
     "currents_x_mps" + "currents_y_mps"; "current_values_mps": [...] (both axes);
     "currents": [[u, v], ...] or [{"x_mps": u, "y_mps": v}, ...].
     """
@@ -98,8 +99,9 @@ def grid_from_manifest(manifest):
                 return _axis(cg[kx]), _axis(cg[ky])
         if "values_mps" in cg:
             return _axis(cg["values_mps"]), _axis(cg["values_mps"])
-    if "currents_x_mps" in m and "currents_y_mps" in m:
-        return _axis(m["currents_x_mps"]), _axis(m["currents_y_mps"])
+    for kx, ky in (("currents_u_mps", "currents_v_mps"), ("currents_x_mps", "currents_y_mps")):
+        if kx in m and ky in m:
+            return _axis(m[kx]), _axis(m[ky])
     if "current_values_mps" in m:
         return _axis(m["current_values_mps"]), _axis(m["current_values_mps"])
     cur = m.get("currents")
@@ -190,7 +192,9 @@ def summarise(results: np.ndarray, manifest: dict | None = None) -> Summary:
     levels = _manifest_ids(manifest, "levels")
     lv_seen = np.unique(r["level"].astype(np.int64))
     levels = lv_seen if levels is None else np.union1d(levels, lv_seen)
-    methods = _manifest_ids(manifest, "methods", METHOD_IDS)
+    methods = _manifest_ids(manifest, "method_ids")
+    if methods is None:
+        methods = _manifest_ids(manifest, "methods", METHOD_IDS)
     md_seen = np.unique(r["method_id"].astype(np.int64))
     methods = md_seen if methods is None else np.union1d(methods, md_seen)
 

@@ -75,13 +75,14 @@ def write_sweep_dir(out_dir, seed=12345, **kw):
     cols = synth_runs(seed=seed, **kw)
     n = write_results_log(os.path.join(out_dir, "results.lcmlog"), cols)
     cur = [float(c) for c in kw.get("currents", CURRENT_VALUES_MPS)]
-    manifest = {
-        "synthetic": True,
+    methods = [int(m) for m in kw.get("methods", METHOD_NAMES)]
+    manifest = {  # the keys of dock-sweep's manifest that the tools read (docs/tools.md)
+        "format": "libdock-sweep-manifest", "synthetic": True,
         "levels": [int(x) for x in kw.get("levels", LEVELS)],
-        "methods": [METHOD_NAMES[int(m)] for m in kw.get("methods", METHOD_NAMES)],
-        "current_grid": {"x_mps": cur, "y_mps": cur},
+        "methods": [METHOD_NAMES[m] for m in methods], "method_ids": methods,
+        "currents_u_mps": cur, "currents_v_mps": cur,
         "trials": int(kw.get("trials", TRIALS_PER_CURRENT)),
-        "total_runs": n,
+        "run_count": n, "results_log": "results.lcmlog", "results_channel": "RUN_RESULT",
     }
     with open(os.path.join(out_dir, "manifest.json"), "w", encoding="utf-8") as fh:
         json.dump(manifest, fh, indent=2)

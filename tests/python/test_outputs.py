@@ -1,0 +1,130 @@
+"""Tables, figures and the HTML report produced from a synthetic sweep directory (conftest.small_sweep:
+pure-pursuit ideal everywhere -> score 1; pgcc never crosses -> score 0, all 18 runs timeouts)."""
+
+import csv
+import html.parser
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from libdock_tools import plots, report, tables
+from libdock_tools.sweep import SweepError, grid_from_manifest, summarise_sweep
+
+
+def test_summary_of_the_small_sweep(small_sweep):
+    sw, s = summarise_sweep(small_sweep)
+    assert s.levels.tolist() == [1] and s.methods.tolist() == [1, 2]
+    assert s.u.tolist() == [-0.1, 0.0, 0.1] and s.v.tolist() == [-0.1, 0.0, 0.1]
+    assert s.runs.tolist() == [[18, 18]] and s.expected_runs.tolist() == [[18, 18]]
+    assert s.score[0].tolist() == pytest.approx([1.0, 0.0])
+    # every per-trial map is all ones (pure-pursuit) or all -1 (pgcc): scores 1, 1 and 0, 0; std 0
+    assert s.score_mean[0].tolist() == pytest.approx([1.0, 0.0])
+    assert s.score_std[0].tolist() == pytest.approx([0.0, 0.0])
+    assert s.counts[0, 0].tolist() == [18, 0, 0, 0, 0, 0]
+    assert s.counts[0, 1].tolist() == [0, 0, 18, 0, 0, 0]
+    # m_l = m_T + M|v1| - M|v2| = 5 + 52 * 1.0 - 52 * 0.8 = 5 + 52 - 41.6 = 15.4 N s
+    assert s.mean_m_l[0, 0] == pytest.approx(15.4)
+    assert np.isnan(s.mean_m_l[0, 1])
+    assert s.notes == []
+
+
+def test_tables_markdown_and_csv(small_sweep, tmp_path):
+    _, s = summarise_sweep(small_sweep)
+    paths = tables.write_tables(s, tmp_path / "t")
+    names = sorted(os.path.basename(p) for p in paths)
+    assert names == ["scores.md", "scores_level1.csv", "scores_level1.md"]
+    with open(tmp_path / "t" / "scores_level1.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [r["method"] for r in rows] == ["pure-pursuit", "pgcc"]
+    assert float(rows[0]["score"]) == pytest.approx(1.0) and float(rows[1]["score"]) == 0.0
+    assert rows[1]["timeout"] == "18" and rows[0]["docked"] == "18" and rows[0]["runs"] == "18"
+    md = open(tmp_path / "t" / "scores_level1.md").read()
+    assert "| pure-pursuit | 1.000 | 1.000 | 0.000 | 2 | 18/18 | 18 |" in md
+    assert "| pgcc | 0.000 |" in md
+    assert "trapezoid" in md and "ddof = 1" in md   # the definitions stand next to the table
+
+
+class _Imgs(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.srcs = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.srcs.append(dict(attrs)["src"])
+
+
+def test_report(small_sweep, tmp_path):
+    sw, s = summarise_sweep(small_sweep)
+    out = tmp_path / "rep"
+    path = report.write_report(sw, s, str(out))
+    text = open(path, encoding="utf-8").read()
+    p = _Imgs()
+    p.feed(text)
+    # scores + gmap + one g_bar figure per (level, method)
+    assert len(p.srcs) == 4
+    for src in p.srcs:
+        assert not src.startswith(("http:", "https:", "/")), "report must be readable offline"
+        f = out / src
+        assert f.is_file() and open(f, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    assert "36 runs used of 36" in text
+    assert "trapezoid" in text and "ddof = 1" in text and "atan2(&minus;y<sub>e</sub>" in text
+    assert "<td>pure-pursuit</td><td>1.000</td>" in text and "<td>pgcc</td><td>0.000</td>" in text
+
+
+def test_figures_each_written(small_sweep, tmp_path):
+    _, s = summarise_sweep(small_sweep)
+    figs = plots.all_figures(s, str(tmp_path / "f"))
+    assert set(figs) == {"gmap", "scores", "gbar_level1_pure-pursuit", "gbar_level1_pgcc"}
+    for f in figs.values():
+        assert os.path.getsize(f) > 5000
+
+
+def test_incomplete_sweep_is_flagged(small_sweep, tmp_path):
+    # Manifest asks for 3 trials but only 2 were run: 18 of 27 runs, noted, score still computed.
+    m = json.load(open(os.path.join(small_sweep, "manifest.json")))
+    m["trials"] = 3
+    json.dump(m, open(os.path.join(small_sweep, "manifest.json"), "w"))
+    _, s = summarise_sweep(small_sweep)
+    assert s.expected_runs.tolist() == [[27, 27]]
+    assert any("fewer runs than the grid asks for" in n for n in s.notes)
+
+
+def test_bad_manifest(small_sweep):
+    open(os.path.join(small_sweep, "manifest.json"), "w").write("{not json")
+    with pytest.raises(SweepError, match=r"manifest.json: not valid JSON \(line 1"):
+        summarise_sweep(small_sweep)
+
+
+def test_grid_from_manifest_forms():
+    assert grid_from_manifest({"currents_u_mps": [0.1, -0.1], "currents_v_mps": [0]})[0].tolist() == [-0.1, 0.1]
+    assert grid_from_manifest({"current_grid": {"x_mps": [0.0], "y_mps": [0.2, 0.1]}})[1].tolist() == [0.1, 0.2]
+    assert grid_from_manifest({"currents": [[0.1, 0.2], [0.1, 0.3]]})[1].tolist() == [0.2, 0.3]
+    assert grid_from_manifest({}) is None
+
+
+def _cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "libdock_tools.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, env={**os.environ, "MPLBACKEND": "Agg"})
+
+
+def test_cli_score_tables_plots_report_gmap(small_sweep, tmp_path):
+    cp = _cli("score", "--json", small_sweep)
+    assert cp.returncode == 0, cp.stderr
+    d = json.loads(cp.stdout)
+    assert [r["score"] for r in d["levels"]["1"]] == pytest.approx([1.0, 0.0]) and d["runs"] == 36
+    cp = _cli("tables", small_sweep, "--out", str(tmp_path / "tab"))
+    assert cp.returncode == 0 and (tmp_path / "tab" / "scores_level1.csv").is_file()
+    cp = _cli("report", small_sweep)
+    assert cp.returncode == 0, cp.stderr
+    assert cp.stdout.strip() == f"report: {os.path.join(small_sweep, 'report', 'index.html')}"
+    cp = _cli("gmap", "--out", str(tmp_path / "g.png"))
+    assert cp.returncode == 0 and (tmp_path / "g.png").is_file()
+    cp = _cli("plots", small_sweep, "--out", str(tmp_path / "pl"))
+    assert cp.returncode == 0 and len(os.listdir(tmp_path / "pl")) == 4
+    cp = _cli("nonsense")
+    assert cp.returncode == 2 and "invalid choice" in cp.stderr
