@@ -1,0 +1,457 @@
+// Check suite of the navigation filter (sil/navigation.hpp) driven by the sensor models over a
+// simple kinematic truth: a straight 300 m approach at 1 m/s over ground in a cross current,
+// heading crabbed into the current with a small oscillation. Prints the measured figures.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "sil/navigation.hpp"
+#include "sil/rng.hpp"
+#include "sil/seed.hpp"
+#include "sil/sensors.hpp"
+
+// check.h last: its fail() macro clashes with <ios> (pulled in by Eigen).
+#include <check.h>
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 0.01;
+// chi-square quantiles with 2 degrees of freedom: x = -2 ln(1 - p)
+constexpr double kChi2_2_99 = 9.210340371976184;  // p = 0.99: -2 ln 0.01
+
+template <typename F>
+bool throws_invalid(F f) {
+    try {
+        f();
+    } catch (const std::invalid_argument&) {
+        return true;
+    }
+    return false;
+}
+
+// Kinematic truth: constant velocity over ground (1, 0) m/s in {D} from (-300, y0), current
+// (cx, cy); heading psi(t) = psi0 + 0.05 sin(0.2 t), psi0 = atan2(-cy, 1 - cx) (nose into the
+// current so that the velocity through the water is roughly along the body axis).
+struct Kinematic {
+    double cx, cy, y0;
+    double depth_at_t[2] = {-1.0, -1.0};  // optional interval [t0, t1] at depth 0.8 m (no bottom lock)
+    sil::SensorTruth at(double t) const {
+        sil::SensorTruth s;
+        s.time_s = t;
+        s.pos_m[0] = -300.0 + t;
+        s.pos_m[1] = y0;
+        s.pos_m[2] = (t >= depth_at_t[0] && t <= depth_at_t[1]) ? 0.8 : 0.0;
+        const double psi0 = std::atan2(-cy, 1.0 - cx);
+        const double psi = psi0 + 0.05 * std::sin(0.2 * t);
+        s.rpy_rad[2] = psi;
+        const double c = std::cos(psi), sn = std::sin(psi);
+        // body = R^T * vector in {D}
+        s.nu_ground[0] = c * 1.0 + sn * 0.0;
+        s.nu_ground[1] = -sn * 1.0 + c * 0.0;
+        s.nu_water[0] = c * (1.0 - cx) + sn * (0.0 - cy);
+        s.nu_water[1] = -sn * (1.0 - cx) + c * (0.0 - cy);
+        s.nu_ground[5] = s.nu_water[5] = 0.01 * std::cos(0.2 * t);
+        return s;
+    }
+};
+
+struct Result {
+    int steps = 0;
+    int inside99 = 0;      // NEES <= chi2_2(0.99)
+    int inside3sx = 0;     // |ex| <= 3 sigma_x
+    int inside3sy = 0;
+    double nees_sum = 0.0;
+    double err2_sum = 0.0;  // position error squared, summed
+    double max_err = 0.0;
+    double final_err = 0.0;
+    double near_err2_sum = 0.0;  // within 40 m of the station
+    int near_steps = 0;
+    double cur_err_final = 0.0;
+    double cur_err_max_after60 = 0.0;
+    int cur_inside3s = 0;
+    int cur_steps = 0;
+    std::int32_t used = 0, rejected = 0;
+    int outliers_delivered = 0;
+    int outliers_rejected = 0;   // delivered outliers that the gate refused
+    int good_rejected = 0;       // non-outlier fixes refused
+    sil::NavStats stats{};
+    double last_x = 0.0;
+};
+
+Result run_approach(const Kinematic& kin, int trial, const sil::SensorParams& sp, double duration_s = 290.0,
+                    double prior_offset_m = 0.0, double prior_sigma_m = 5.0) {
+    const std::uint64_t seed = sil::derive_seed(2, 1, 40, trial);
+    sil::SensorSuite sensors(sp, kDt, seed);
+    sil::Navigation nav(sil::default_navigation_params(sp));
+    // Prior: truth + N(0, sigma^2) per axis (the survey's GPS fix at the surface), + an offset.
+    sil::Rng prior_rng(seed, sil::stream::nav_prior);
+    sil::NavPrior prior;
+    const sil::SensorTruth t0 = kin.at(0.0);
+    prior.x_m = t0.pos_m[0] + prior_sigma_m * prior_rng.normal() + prior_offset_m;
+    prior.y_m = t0.pos_m[1] + prior_sigma_m * prior_rng.normal();
+    prior.sigma_m = prior_sigma_m;
+    prior.heading_rad = t0.rpy_rad[2];
+    nav.reset(2, prior);
+    Result r;
+    const int n = static_cast<int>(std::lround(duration_s / kDt));
+    for (int k = 0; k <= n; ++k) {
+        const double t = k * kDt;
+        const sil::SensorTruth truth = kin.at(t);
+        const sil::SensorOutputs& o = sensors.step(t, truth);
+        if (o.has_ahrs_depth) {
+            nav.on_ahrs_depth(o.ahrs_depth);
+        }
+        if (o.has_dvl) {
+            nav.on_dvl(o.dvl);
+        }
+        const std::int32_t rej_before = nav.estimate().usbl_fixes_rejected;
+        bool fix_outlier = false;
+        if (o.has_usbl) {
+            nav.on_usbl(o.usbl);
+            fix_outlier = o.usbl.is_outlier != 0;
+            r.outliers_delivered += fix_outlier;
+        }
+        const dock::nav_estimate_t& e = nav.step(t);
+        if (o.has_usbl) {
+            const bool rejected = e.usbl_fixes_rejected > rej_before;
+            r.outliers_rejected += (fix_outlier && rejected);
+            r.good_rejected += (!fix_outlier && rejected);
+        }
+        const double ex = e.x_m - truth.pos_m[0];
+        const double ey = e.y_m - truth.pos_m[1];
+        const double pxx = e.pos_cov_m2[0], pxy = e.pos_cov_m2[1], pyy = e.pos_cov_m2[3];
+        const double det = pxx * pyy - pxy * pxy;
+        const double nees = (pyy * ex * ex - 2.0 * pxy * ex * ey + pxx * ey * ey) / det;
+        const double err = std::hypot(ex, ey);
+        if (t >= 10.0) {  // after the first fixes
+            ++r.steps;
+            r.nees_sum += nees;
+            r.inside99 += (nees <= kChi2_2_99);
+            r.inside3sx += (std::fabs(ex) <= 3.0 * std::sqrt(pxx));
+            r.inside3sy += (std::fabs(ey) <= 3.0 * std::sqrt(pyy));
+            r.err2_sum += err * err;
+            r.max_err = std::fmax(r.max_err, err);
+            if (truth.pos_m[0] > -40.0) {
+                r.near_err2_sum += err * err;
+                ++r.near_steps;
+            }
+        }
+        const double cex = e.current_x_mps - kin.cx;
+        const double cey = e.current_y_mps - kin.cy;
+        const double cerr = std::hypot(cex, cey);
+        if (t >= 60.0) {
+            r.cur_err_max_after60 = std::fmax(r.cur_err_max_after60, cerr);
+            ++r.cur_steps;
+            r.cur_inside3s += (std::fabs(cex) <= 3.0 * std::sqrt(e.current_cov_m2ps2[0]) &&
+                               std::fabs(cey) <= 3.0 * std::sqrt(e.current_cov_m2ps2[3]));
+        }
+        r.final_err = err;
+        r.cur_err_final = cerr;
+        r.last_x = e.x_m;
+    }
+    r.used = nav.estimate().usbl_fixes_used;
+    r.rejected = nav.estimate().usbl_fixes_rejected;
+    r.stats = nav.stats();
+    return r;
+}
+
+// ----------------------------------------------------------------------- consistency (NEES)
+
+START_TEST(test_filter_consistency_straight_approach) {
+    const Kinematic kin{0.2, 0.3, 0.0};
+    const int trials = 20;
+    long steps = 0, in99 = 0, in3x = 0, in3y = 0;
+    double nees = 0.0, err2 = 0.0, near2 = 0.0, maxerr = 0.0, cur_final_max = 0.0, cur_after60_max = 0.0;
+    long near = 0, cur_in = 0, cur_n = 0;
+    long used = 0, rejected = 0, outl = 0, outl_rej = 0, good_rej = 0;
+    for (int tr = 0; tr < trials; ++tr) {
+        const Result r = run_approach(kin, tr, sil::default_sensor_params());
+        steps += r.steps;
+        in99 += r.inside99;
+        in3x += r.inside3sx;
+        in3y += r.inside3sy;
+        nees += r.nees_sum;
+        err2 += r.err2_sum;
+        near2 += r.near_err2_sum;
+        near += r.near_steps;
+        maxerr = std::fmax(maxerr, r.max_err);
+        cur_final_max = std::fmax(cur_final_max, r.cur_err_final);
+        cur_after60_max = std::fmax(cur_after60_max, r.cur_err_max_after60);
+        cur_in += r.cur_inside3s;
+        cur_n += r.cur_steps;
+        used += r.used;
+        rejected += r.rejected;
+        outl += r.outliers_delivered;
+        outl_rej += r.outliers_rejected;
+        good_rej += r.good_rejected;
+        ck_assert_int_eq(r.stats.usbl_stale, 0);
+        ck_assert_int_eq(r.stats.inputs_rejected, 0);
+    }
+    const double f99 = static_cast<double>(in99) / steps;
+    const double f3x = static_cast<double>(in3x) / steps;
+    const double f3y = static_cast<double>(in3y) / steps;
+    const double mean_nees = nees / steps;
+    std::printf("filter, %d trials x 290 s, current (0.2, 0.3) m/s: position RMS err %.3f m (within 40 m of the "
+                "station %.3f m), max %.3f m; mean NEES %.3f (2 expected); NEES <= chi2(0.99) in %.1f %% of steps; "
+                "|ex| <= 3 sigma in %.1f %%, |ey| in %.1f %%\n",
+                trials, std::sqrt(err2 / steps), std::sqrt(near2 / near), maxerr, mean_nees, 100.0 * f99, 100.0 * f3x,
+                100.0 * f3y);
+    std::printf("current estimate: max |error| after 60 s %.4f m/s, final max %.4f m/s, inside 3 sigma in %.1f %% of "
+                "steps; fixes used %ld, rejected %ld; outliers delivered %ld, rejected %ld; good fixes rejected %ld\n",
+                cur_after60_max, cur_final_max, 100.0 * cur_in / cur_n, used, rejected, outl, outl_rej, good_rej);
+    ck_assert(f99 >= 0.95);
+    ck_assert(f3x >= 0.95 && f3y >= 0.95);
+    ck_assert(mean_nees > 1.0 && mean_nees < 3.0);
+    ck_assert(std::sqrt(near2 / near) < 0.3);  // close to the station the fixes are precise
+    ck_assert(cur_after60_max < 0.01);         // stated tolerance: 0.01 m/s after 60 s
+    ck_assert(static_cast<double>(cur_in) / cur_n >= 0.95);
+    ck_assert(outl > 0 && outl_rej >= (outl * 9) / 10);
+    ck_assert(good_rej <= used / 100 + 1);
+}
+END_TEST
+
+START_TEST(test_outliers_rejected) {
+    sil::SensorParams sp = sil::default_sensor_params();
+    sp.usbl.outlier_prob = 0.2;
+    const Kinematic kin{-0.3, -0.2, 2.0};
+    const Result r = run_approach(kin, 3, sp);
+    std::printf("outlier test (p = 0.2): outliers delivered %d, rejected %d; good fixes rejected %d; used %d\n",
+                r.outliers_delivered, r.outliers_rejected, r.good_rejected, r.used);
+    ck_assert_int_gt(r.outliers_delivered, 20);
+    ck_assert(r.outliers_rejected >= (r.outliers_delivered * 95) / 100);
+    ck_assert_int_eq(r.rejected, r.outliers_rejected + r.good_rejected);
+    ck_assert(r.final_err < 0.5);
+}
+END_TEST
+
+START_TEST(test_reinit_after_wrong_prior) {
+    // Prior 60 m off with a confident 1 m sigma: the gate refuses the first fixes, and after
+    // reinit_after_rejections (10) in a row the filter restarts from the fix and converges.
+    const Kinematic kin{0.1, 0.0, 0.0};
+    const Result r = run_approach(kin, 1, sil::default_sensor_params(), 120.0, 60.0, 1.0);
+    ck_assert_int_ge(r.stats.usbl_reinit, 1);
+    ck_assert_int_ge(r.rejected, 9);
+    ck_assert(r.final_err < 1.0);
+}
+END_TEST
+
+START_TEST(test_bottom_lock_loss_fallback) {
+    // No bottom lock from 100 s to 160 s (vehicle 0.2 m above the seabed): dead reckoning runs on
+    // water-track + the current estimate; the covariance keeps covering the error.
+    Kinematic kin{0.25, -0.3, 0.0};
+    kin.depth_at_t[0] = 100.0;
+    kin.depth_at_t[1] = 160.0;
+    const Result r = run_approach(kin, 2, sil::default_sensor_params());
+    ck_assert_int_gt(r.stats.dvl_water_fallback, 5000);
+    ck_assert(static_cast<double>(r.inside99) / r.steps >= 0.95);
+    ck_assert(r.max_err < 2.0);
+}
+END_TEST
+
+// ------------------------------------------------------------------------ identity / trials
+
+START_TEST(test_same_identity_same_estimate) {
+    const Kinematic kin{0.2, 0.3, 0.0};
+    const Result a = run_approach(kin, 5, sil::default_sensor_params(), 60.0);
+    const Result b = run_approach(kin, 5, sil::default_sensor_params(), 60.0);
+    const Result c = run_approach(kin, 6, sil::default_sensor_params(), 60.0);
+    ck_assert(a.last_x == b.last_x);
+    ck_assert(a.err2_sum == b.err2_sum);
+    ck_assert(a.last_x != c.last_x);
+}
+END_TEST
+
+// ------------------------------------------------------------------------ delayed correction
+
+START_TEST(test_latency_delayed_correction) {
+    // Noise-free dead reckoning at 1 m/s along x; prior exact with sigma 1 m. A fix measured
+    // 0.4 s before it is delivered says where the vehicle WAS (0.4 m behind). Applied at its
+    // measurement time, it leaves the estimate on the truth; applied as if current it would pull
+    // the estimate 0.4 m * K back (K ~ 1 for an exact fix against a 1 m prior).
+    sil::NavigationParams np = sil::default_navigation_params();
+    np.usbl_range_sigma_m = 0.01;
+    np.usbl_range_sigma_per_m = 0.0;
+    np.usbl_bearing_sigma_rad = 1e-4;
+    np.heading_sigma_rad = 0.0;
+    sil::Navigation nav(np);
+    sil::NavPrior prior;
+    prior.x_m = -100.0;
+    prior.y_m = 0.0;
+    prior.sigma_m = 1.0;
+    nav.reset(3, prior);
+    for (int k = 0; k <= 200; ++k) {  // 2 s at 1 m/s: x goes -100 -> -98
+        const double t = k * kDt;
+        const std::int64_t us = std::llround(t * 1e6);
+        if (k % 5 == 0) {
+            dock::ahrs_depth_t a{};
+            a.utime = us;
+            nav.on_ahrs_depth(a);  // heading 0
+        }
+        if (k % 20 == 0) {
+            dock::dvl_t d{};
+            d.utime = us;
+            d.bottom_valid = 1;
+            d.bottom_vel_mps[0] = 1.0;
+            d.water_valid = 1;
+            d.water_vel_mps[0] = 1.0;
+            nav.on_dvl(d);
+        }
+        if (k == 200) {
+            // measured at t = 1.6 s (x = -98.4: station 98.4 m ahead), delivered at 2.0 s
+            dock::usbl_fix_t f{};
+            f.utime_measured = 1600000;
+            f.utime = 2000000;
+            f.range_m = 98.4;
+            nav.on_usbl(f);
+        }
+        nav.step(t);
+    }
+    const dock::nav_estimate_t& e = nav.estimate();
+    ck_assert_int_eq(e.usbl_fixes_used, 1);
+    ck_assert_double_eq_tol(e.x_m, -98.0, 1e-3);
+    ck_assert_double_eq_tol(e.y_m, 0.0, 1e-6);
+    ck_assert(e.pos_cov_m2[0] < 0.01);  // the fix collapsed the 1 m prior
+    ck_assert_double_eq_tol(e.vel_x_mps, 1.0, 1e-12);
+    ck_assert_double_eq_tol(e.current_x_mps, 0.0, 1e-12);
+    // a fix older than the history window is stale, not applied
+    dock::usbl_fix_t old{};
+    old.utime_measured = 0;
+    old.utime = 2010000;
+    old.range_m = 50.0;  // would be a huge jump
+    nav.on_usbl(old);
+    nav.step(2.01);
+    ck_assert_int_eq(nav.stats().usbl_stale, 0);  // 2 s is inside the 5 s window: it is gated instead
+    ck_assert_int_eq(nav.estimate().usbl_fixes_rejected, 1);
+}
+END_TEST
+
+// --------------------------------------------------------------------------- level 1, inputs
+
+START_TEST(test_level1_pass_through) {
+    sil::Navigation nav;
+    nav.reset(1, sil::NavPrior{});
+    const Kinematic kin{0.3, -0.4, 1.5};
+    const sil::SensorTruth t = kin.at(12.0);
+    ck_assert(nav.on_truth(t));
+    const dock::nav_estimate_t& e = nav.step(12.0);
+    ck_assert_int_eq(e.level, 1);
+    ck_assert_int_eq(e.utime, 12000000);
+    ck_assert_double_eq_tol(e.x_m, -288.0, 1e-12);
+    ck_assert_double_eq_tol(e.y_m, 1.5, 1e-12);
+    ck_assert_double_eq_tol(e.heading_rad, t.rpy_rad[2], 1e-12);
+    ck_assert_double_eq_tol(e.vel_x_mps, 1.0, 1e-12);
+    ck_assert_double_eq_tol(e.vel_y_mps, 0.0, 1e-12);
+    ck_assert_double_eq_tol(e.current_x_mps, 0.3, 1e-12);
+    ck_assert_double_eq_tol(e.current_y_mps, -0.4, 1e-12);
+    ck_assert_double_eq_tol(e.surge_mps, t.nu_ground[0], 1e-15);
+    ck_assert_double_eq_tol(e.yaw_rate_radps, t.nu_ground[5], 1e-15);
+    for (int i = 0; i < 4; ++i) {
+        ck_assert(e.pos_cov_m2[i] == 0.0 && e.current_cov_m2ps2[i] == 0.0);
+    }
+    // Level 1 ignores sensor fixes
+    dock::usbl_fix_t f{};
+    f.range_m = 10.0;
+    f.utime = f.utime_measured = 12000000;
+    nav.on_usbl(f);
+    nav.step(12.01);
+    ck_assert_double_eq_tol(nav.estimate().x_m, -288.0, 1e-12);
+    // non-finite truth refused, estimate kept
+    sil::SensorTruth bad = t;
+    bad.pos_m[0] = NAN;
+    ck_assert(!nav.on_truth(bad));
+    nav.step(12.02);
+    ck_assert_double_eq_tol(nav.estimate().x_m, -288.0, 1e-12);
+}
+END_TEST
+
+START_TEST(test_non_finite_inputs_rejected) {
+    sil::Navigation nav;
+    nav.reset(2, sil::NavPrior{});
+    nav.step(0.0);
+    const Eigen::Vector2d p0 = nav.position();
+    const Eigen::Matrix2d P0 = nav.position_cov();
+    dock::usbl_fix_t f{};
+    f.range_m = NAN;
+    ck_assert(!nav.on_usbl(f));
+    f.range_m = 300.0;
+    f.bearing_rad = INFINITY;
+    ck_assert(!nav.on_usbl(f));
+    f.bearing_rad = 0.0;
+    f.utime_measured = 10;
+    f.utime = 5;  // delivered before it was measured
+    ck_assert(!nav.on_usbl(f));
+    dock::dvl_t d{};
+    d.bottom_valid = 1;
+    d.bottom_vel_mps[0] = NAN;
+    ck_assert(!nav.on_dvl(d));
+    dock::ahrs_depth_t a{};
+    a.heading_rad = NAN;
+    ck_assert(!nav.on_ahrs_depth(a));
+    ck_assert_int_eq(nav.stats().inputs_rejected, 5);
+    nav.step(0.0);
+    ck_assert(nav.position() == p0);
+    ck_assert(nav.position_cov() == P0);
+    ck_assert(std::isfinite(nav.estimate().x_m) && std::isfinite(nav.estimate().heading_rad));
+    // an invalid-flagged DVL track with NaN values is fine (not used)
+    d.bottom_valid = 0;
+    d.water_valid = 0;
+    ck_assert(nav.on_dvl(d));
+}
+END_TEST
+
+START_TEST(test_invalid_arguments) {
+    sil::Navigation nav;
+    ck_assert(throws_invalid([&] { nav.reset(0, sil::NavPrior{}); }));
+    ck_assert(throws_invalid([&] { nav.reset(4, sil::NavPrior{}); }));
+    sil::NavPrior bad;
+    bad.sigma_m = 0.0;
+    ck_assert(throws_invalid([&] { nav.reset(2, bad); }));
+    bad = sil::NavPrior{};
+    bad.x_m = NAN;
+    ck_assert(throws_invalid([&] { nav.reset(2, bad); }));
+    sil::NavigationParams np = sil::default_navigation_params();
+    np.gate_probability = 1.0;
+    ck_assert(throws_invalid([&] { sil::Navigation n2(np); }));
+    np = sil::default_navigation_params();
+    np.dvl_period_s = 0.0;
+    ck_assert(throws_invalid([&] { sil::Navigation n2(np); }));
+    nav.reset(2, sil::NavPrior{});
+    nav.step(1.0);
+    ck_assert(throws_invalid([&] { nav.step(0.5); }));
+    ck_assert(throws_invalid([&] { nav.step(NAN); }));
+    // gate threshold: -2 ln(1 - 0.999) = -2 ln(0.001) = 13.8155
+    ck_assert_double_eq_tol(nav.gate_threshold(), 13.815510557964274, 1e-9);
+}
+END_TEST
+
+Suite* navigation_suite() {
+    Suite* s = suite_create("navigation");
+    TCase* tc = tcase_create("filter");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_filter_consistency_straight_approach);
+    tcase_add_test(tc, test_outliers_rejected);
+    tcase_add_test(tc, test_reinit_after_wrong_prior);
+    tcase_add_test(tc, test_bottom_lock_loss_fallback);
+    tcase_add_test(tc, test_same_identity_same_estimate);
+    tcase_add_test(tc, test_latency_delayed_correction);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("interface");
+    tcase_add_test(tc, test_level1_pass_through);
+    tcase_add_test(tc, test_non_finite_inputs_rejected);
+    tcase_add_test(tc, test_invalid_arguments);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+}  // namespace
+
+int main() {
+    SRunner* sr = srunner_create(navigation_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
