@@ -1,0 +1,62 @@
+// The funnel docking station as ODE collision geometry (docs/plant.md, docs/parameters-plant.md).
+//
+// Station frame = {D}: axis along +x through y = 0, z = 0, station heading 0. The wall is a solid
+// of revolution about the x axis with a closed cross-section (profile), so the trimesh is a
+// closed, outward-oriented shell: inner cone from the mouth (x_m, R) to the throat (0, r_t), inner
+// tube (0, r_t) -> (L_t, r_t), an end stop (a plate closing the tube's back, optional), then the
+// outer skin offset by the wall thickness, and the mouth's rim annulus closing the section.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <ode/ode.h>
+
+namespace sil {
+
+struct StationParams {
+    double mouth_radius_m = 0.50;     ///< inner radius of the funnel mouth R [m] (assumption)
+    double mouth_x_m = -0.70;         ///< x of the mouth plane in {D} [m] (assumption, < 0)
+    double throat_radius_m = 0.16;    ///< inner radius at the throat x = 0 and of the tube [m] (assumption)
+    double tube_length_m = 1.60;      ///< tube length along +x from the throat [m] (assumption)
+    double wall_thickness_m = 0.03;   ///< radial wall thickness of the shell [m] (assumption)
+    bool end_stop = true;             ///< close the tube's back with a plate (the vehicle stops there)
+    int segments = 48;                ///< facets around the axis [count]
+    // Contact (ODE surface parameters)
+    double friction_mu = 0.3;         ///< Coulomb friction, POM rails on the hull (assumption)
+    double bounce = 0.1;              ///< restitution [1] (assumption: soft POM rails)
+    double bounce_min_vel_mps = 0.05; ///< no bounce below this approach speed [m/s]
+    double soft_erp = 0.2;            ///< contact error reduction [1]
+    double soft_cfm = 1e-6;           ///< contact constraint force mixing [m/N-ish]
+};
+
+/// Throws std::invalid_argument naming the first bad field.
+void validate(const StationParams& p);
+
+/// Closed cross-section of the wall in the (x, r) half-plane, ordered with the solid on the left.
+std::vector<std::array<double, 2>> station_profile(const StationParams& p);
+
+/// Owns the trimesh data and geom (inside a space owned by the caller). Not copyable.
+class StationGeometry {
+public:
+    StationGeometry(const StationParams& p, dSpaceID space);
+    ~StationGeometry();
+    StationGeometry(const StationGeometry&) = delete;
+    StationGeometry& operator=(const StationGeometry&) = delete;
+
+    dGeomID geom() const { return geom_; }
+    int triangle_count() const { return static_cast<int>(indices_.size() / 3); }
+    /// Axis-aligned bounds of the wall in {D}: {xmin, ymin, zmin, xmax, ymax, zmax} [m].
+    const std::array<double, 6>& bounds() const { return bounds_; }
+    const StationParams& params() const { return p_; }
+
+private:
+    StationParams p_;
+    std::vector<double> vertices_;
+    std::vector<dTriIndex> indices_;
+    std::array<double, 6> bounds_{};
+    dTriMeshDataID data_ = nullptr;
+    dGeomID geom_ = nullptr;
+};
+
+}  // namespace sil

@@ -1,0 +1,297 @@
+#include "sil/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace sil {
+
+namespace {
+
+std::once_flag g_ode_init_once;
+
+struct OdeThreadData {
+    OdeThreadData() {
+        if (dAllocateODEDataForThread(dAllocateMaskAll) == 0) {
+            throw std::runtime_error("dAllocateODEDataForThread failed");
+        }
+    }
+    ~OdeThreadData() { dCleanupODEAllDataForThread(); }
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Matrix3d body_rotation(dBodyID b) {
+    const dReal* r = dBodyGetRotation(b);  // 3x4, row-major
+    Eigen::Matrix3d m;
+    m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    return m;
+}
+
+Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw) {
+    const double cr = std::cos(roll), sr = std::sin(roll);
+    const double cp = std::cos(pitch), sp = std::sin(pitch);
+    const double cy = std::cos(yaw), sy = std::sin(yaw);
+    Eigen::Matrix3d m;  // R = Rz(yaw) Ry(pitch) Rx(roll), body -> {D}
+    m << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+         sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+         -sp, cp * sr, cp * cr;
+    return m;
+}
+
+double wrap_pi(double a) {
+    // atan2 gives (-pi, pi]; map +pi to -pi so that the range is [-pi, pi).
+    return (a >= kPi) ? a - 2.0 * kPi : a;
+}
+
+void check_finite_array(const double* v, int n, const char* what) {
+    for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(v[i])) {
+            throw std::invalid_argument(std::string("Plant::reset: ") + what + " must be finite");
+        }
+    }
+}
+
+}  // namespace
+
+void ode_thread_init() {
+    std::call_once(g_ode_init_once, [] {
+        if (dInitODE2(0) == 0) {
+            throw std::runtime_error("dInitODE2 failed");
+        }
+    });
+    thread_local OdeThreadData data;
+    (void)data;
+}
+
+Plant::Plant() : Plant(sparus2_params(), StationParams{}, PlantOptions{}) {}
+
+Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const PlantOptions& options)
+    : hydro_(vehicle), thrusters_(vehicle.thrusters, vehicle.rho_kgpm3), opt_(options) {
+    validate(station);
+    if (opt_.near_substeps < 1 || opt_.near_substeps > 100) {
+        throw std::invalid_argument("PlantOptions: near_substeps must be 1..100");
+    }
+    if (!(std::isfinite(opt_.near_margin_m) && opt_.near_margin_m >= 0.0)) {
+        throw std::invalid_argument("PlantOptions: near_margin_m must be >= 0");
+    }
+    if (opt_.max_contacts < 1 || opt_.max_contacts > static_cast<int>(contacts_.size())) {
+        throw std::invalid_argument("PlantOptions: max_contacts must be 1..64");
+    }
+    ode_thread_init();
+    world_ = dWorldCreate();
+    dWorldSetGravity(world_, 0.0, 0.0, 0.0);  // weight and buoyancy are in Hydrodynamics::wrench
+    dWorldSetERP(world_, 0.2);
+    dWorldSetCFM(world_, 1e-9);
+    dWorldSetContactSurfaceLayer(world_, 0.001);
+    dWorldSetContactMaxCorrectingVel(world_, 0.5);
+    space_ = dSimpleSpaceCreate(nullptr);
+    dSpaceSetCleanup(space_, 0);  // geoms are destroyed explicitly below
+    contact_group_ = dJointGroupCreate(0);
+
+    body_ = dBodyCreate(world_);
+    dMass m;
+    dMassSetZero(&m);
+    dMassSetParameters(&m, vehicle.mass_kg, 0.0, 0.0, 0.0, vehicle.inertia_kgm2[0], vehicle.inertia_kgm2[1],
+                       vehicle.inertia_kgm2[2], 0.0, 0.0, 0.0);
+    dBodySetMass(body_, &m);
+    dBodySetGyroscopicMode(body_, 1);
+    dBodySetAutoDisableFlag(body_, 0);
+
+    // Hull: a capsule of the vehicle's length and diameter along body x (ODE capsules run along
+    // their local z; rotate +90 deg about y so that local z -> body x).
+    const double r = vehicle.hull_radius_m;
+    hull_ = dCreateCapsule(space_, r, vehicle.length_m - 2.0 * r);
+    dGeomSetBody(hull_, body_);
+    dMatrix3 off;
+    dRFromAxisAndAngle(off, 0.0, 1.0, 0.0, 0.5 * kPi);
+    dGeomSetOffsetRotation(hull_, off);
+
+    station_ = std::make_unique<StationGeometry>(station, space_);
+    const std::array<double, 6>& b = station_->bounds();
+    const double reach = 0.5 * vehicle.length_m + opt_.near_margin_m;
+    for (int i = 0; i < 3; ++i) {
+        near_lo_[i] = b[i] - reach;
+        near_hi_[i] = b[3 + i] + reach;
+    }
+}
+
+Plant::~Plant() {
+    station_.reset();
+    if (hull_ != nullptr) {
+        dGeomDestroy(hull_);
+    }
+    if (contact_group_ != nullptr) {
+        dJointGroupDestroy(contact_group_);
+    }
+    if (body_ != nullptr) {
+        dBodyDestroy(body_);
+    }
+    if (space_ != nullptr) {
+        dSpaceDestroy(space_);
+    }
+    if (world_ != nullptr) {
+        dWorldDestroy(world_);
+    }
+}
+
+void Plant::reset(double x_m, double y_m, double heading_rad, double current_x_mps, double current_y_mps) {
+    PlantInitialState s;
+    s.pos_m = {x_m, y_m, 0.0};
+    s.rpy_rad = {0.0, 0.0, heading_rad};
+    s.current_mps = {current_x_mps, current_y_mps};
+    reset(s);
+}
+
+void Plant::reset(const PlantInitialState& s) {
+    check_finite_array(s.pos_m.data(), 3, "pos_m");
+    check_finite_array(s.rpy_rad.data(), 3, "rpy_rad");
+    check_finite_array(s.nu_ground.data(), 6, "nu_ground");
+    check_finite_array(s.current_mps.data(), 2, "current_mps");
+    dJointGroupEmpty(contact_group_);
+    const Eigen::Matrix3d R = rotation_from_rpy(s.rpy_rad[0], s.rpy_rad[1], s.rpy_rad[2]);
+    dMatrix3 rm;
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            rm[4 * i + j] = R(i, j);
+        }
+        rm[4 * i + 3] = 0.0;
+    }
+    dBodySetPosition(body_, s.pos_m[0], s.pos_m[1], s.pos_m[2]);
+    dBodySetRotation(body_, rm);
+    const Eigen::Vector3d v = R * Eigen::Vector3d(s.nu_ground[0], s.nu_ground[1], s.nu_ground[2]);
+    const Eigen::Vector3d w = R * Eigen::Vector3d(s.nu_ground[3], s.nu_ground[4], s.nu_ground[5]);
+    dBodySetLinearVel(body_, v[0], v[1], v[2]);
+    dBodySetAngularVel(body_, w[0], w[1], w[2]);
+    dBodySetForce(body_, 0.0, 0.0, 0.0);
+    dBodySetTorque(body_, 0.0, 0.0, 0.0);
+    current_d_ = Eigen::Vector3d(s.current_mps[0], s.current_mps[1], 0.0);
+    thrusters_.reset();
+    truth_ = PlantTruth{};
+    has_reset_ = true;
+    update_truth();
+}
+
+bool Plant::near_station() const {
+    const dReal* p = dBodyGetPosition(body_);
+    return p[0] >= near_lo_[0] && p[0] <= near_hi_[0] && p[1] >= near_lo_[1] && p[1] <= near_hi_[1] &&
+           p[2] >= near_lo_[2] && p[2] <= near_hi_[2];
+}
+
+void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near, Eigen::Vector3d& impulse,
+                    int& contacts) {
+    const Eigen::Matrix3d R = body_rotation(body_);
+    const dReal* lv = dBodyGetLinearVel(body_);
+    const dReal* av = dBodyGetAngularVel(body_);
+    Vector6d nu_r;
+    nu_r.head<3>() = R.transpose() * (Eigen::Vector3d(lv[0], lv[1], lv[2]) - current_d_);
+    nu_r.tail<3>() = R.transpose() * Eigen::Vector3d(av[0], av[1], av[2]);
+
+    const Vector6d tau_thr = thrusters_.step(h, setpoints, nu_r);
+    const Vector6d nu_r_dot = hydro_.relative_acceleration(nu_r, R, tau_thr);
+    const Vector6d tau_rb = hydro_.rigid_body_wrench(nu_r, nu_r_dot);
+    const Eigen::Vector3d f = R * tau_rb.head<3>();
+    const Eigen::Vector3d t = R * tau_rb.tail<3>();
+    dBodyAddForce(body_, f[0], f[1], f[2]);
+    dBodyAddTorque(body_, t[0], t[1], t[2]);
+
+    int n = 0;
+    if (near) {
+        n = dCollide(hull_, station_->geom(), opt_.max_contacts, &contacts_[0].geom, sizeof(dContact));
+        const StationParams& sp = station_->params();
+        for (int i = 0; i < n; ++i) {
+            dContact& c = contacts_[i];
+            c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
+            c.surface.mu = sp.friction_mu;
+            c.surface.bounce = sp.bounce;
+            c.surface.bounce_vel = sp.bounce_min_vel_mps;
+            c.surface.soft_erp = sp.soft_erp;
+            c.surface.soft_cfm = sp.soft_cfm;
+            dJointID j = dJointCreateContact(world_, contact_group_, &c);
+            dJointAttach(j, body_, nullptr);
+            dJointSetFeedback(j, &feedback_[i]);
+        }
+        // dWorldStep (Dantzig LCP) near the station: its result does not depend on ODE's global
+        // random generator, which dWorldQuickStep uses to reorder constraints.
+        dWorldStep(world_, h);
+        for (int i = 0; i < n; ++i) {
+            impulse += h * Eigen::Vector3d(feedback_[i].f1[0], feedback_[i].f1[1], feedback_[i].f1[2]);
+        }
+        dJointGroupEmpty(contact_group_);
+    } else {
+        dWorldQuickStep(world_, h);  // no joints: a plain semi-implicit Euler step of one body
+    }
+    contacts = n;
+}
+
+void Plant::step(double dt_s, const std::array<double, 3>& setpoints) {
+    if (!has_reset_) {
+        throw std::logic_error("Plant::step called before reset");
+    }
+    if (!(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 0.05)) {
+        throw std::invalid_argument("Plant::step: dt_s must be in (0, 0.05] s");
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(setpoints[i])) {
+            throw std::invalid_argument("Plant::step: setpoint " + std::to_string(i) + " is not finite");
+        }
+    }
+    const bool near = opt_.collisions && near_station();
+    const int nsub = near ? opt_.near_substeps : 1;
+    const double h = dt_s / nsub;
+    Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
+    int max_contacts = 0;
+    for (int k = 0; k < nsub; ++k) {
+        int c = 0;
+        substep(h, setpoints, near, impulse, c);
+        max_contacts = std::max(max_contacts, c);
+    }
+    truth_.time_s += dt_s;
+    truth_.step_count += 1;
+    truth_.near_station = near;
+    truth_.contact_count = max_contacts;
+    const Eigen::Vector3d mean_force = impulse / dt_s;
+    truth_.contact_force_d_n = {mean_force[0], mean_force[1], mean_force[2]};
+    truth_.contact_force_n = mean_force.norm();
+    update_truth();
+}
+
+void Plant::update_truth() {
+    const Eigen::Matrix3d R = body_rotation(body_);
+    const dReal* p = dBodyGetPosition(body_);
+    const dReal* lv = dBodyGetLinearVel(body_);
+    const dReal* av = dBodyGetAngularVel(body_);
+    const Eigen::Vector3d vg = R.transpose() * Eigen::Vector3d(lv[0], lv[1], lv[2]);
+    const Eigen::Vector3d vw = R.transpose() * (Eigen::Vector3d(lv[0], lv[1], lv[2]) - current_d_);
+    const Eigen::Vector3d w = R.transpose() * Eigen::Vector3d(av[0], av[1], av[2]);
+    const Eigen::Vector3d nose =
+        Eigen::Vector3d(p[0], p[1], p[2]) + R.col(0) * (0.5 * hydro_.params().length_m);
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        truth_.pos_m[i] = p[i];
+        truth_.nu_ground[i] = vg[i];
+        truth_.nu_ground[3 + i] = w[i];
+        truth_.nu_water[i] = vw[i];
+        truth_.nu_water[3 + i] = w[i];
+        truth_.nose_m[i] = nose[i];
+        truth_.current_mps[i] = current_d_[i];
+        sum += p[i] + vg[i] + w[i];
+    }
+    const double s20 = std::max(-1.0, std::min(1.0, R(2, 0)));
+    truth_.rpy_rad = {std::atan2(R(2, 1), R(2, 2)), -std::asin(s20), wrap_pi(std::atan2(R(1, 0), R(0, 0)))};
+    const ThrusterState& ts = thrusters_.state();
+    truth_.setpoint = ts.setpoint;
+    truth_.rotor_rps = ts.rotor_rps;
+    truth_.thrust_n = ts.thrust_n;
+    truth_.surge_force_n = ts.surge_force_n;
+    truth_.yaw_moment_nm = ts.yaw_moment_nm;
+    truth_.heave_force_n = ts.heave_force_n;
+    if (!std::isfinite(sum)) {
+        throw std::runtime_error("Plant: the vehicle state became non-finite at t = " +
+                                 std::to_string(truth_.time_s) + " s");
+    }
+}
+
+}  // namespace sil
