@@ -1,0 +1,97 @@
+/**
+ * @file fuzzy.h
+ * @brief Fuzzy docking guidance (survey Section III-D, after Teo et al., refs. [32], [41]):
+ *        a first-order Takagi-Sugeno system with one rule per section of Tables 1 and 2.
+ *
+ * Fig. 9 of the survey (section layout and membership functions) is not available; the layout
+ * below is our assumption, explained in docs/fuzzy-design.md. Inputs: along-range AR = -x_B and
+ * cross-range CR = y_B [m]. Memberships are piecewise linear (trapezoids forming a partition of
+ * unity), so the 15 firing strengths w_k sum to 1:
+ *   along-range bands  BEHIND | NEAR | MID | FAR, breakpoints along_breaks_m[0..5] (increasing):
+ *     BEHIND = 1 for AR <= b0, ramps to 0 at b1; NEAR = 1 on [b1, b2], 0 at b3;
+ *     MID = 1 on [b3, b4], 0 at b5; FAR = 1 for AR >= b5.
+ *   in front (FAR, MID: corridor_m; NEAR: near_corridor_m): CORRIDOR = 1 for |CR| <= c0, ramps to
+ *     0 at c1; LATERAL = 1 - CORRIDOR on the side of CR.
+ *   behind (behind_cross_m[0..3] = s0 < s1 < s2 < s3): SHADOW = 1 for |CR| <= s0, 0 at s1;
+ *     WIDE = 0 for |CR| <= s2, 1 for |CR| >= s3; BESIDE = 1 - SHADOW - WIDE; side of CR
+ *     (CR = 0 counts as the CR >= 0 side).
+ * Sections: corridor 1 (far), 2 (mid), 3 (near); lateral in front 13/15 (far), 6/5 (mid),
+ * 10/11 (near) for CR > 0 / CR < 0; behind 8/9 (shadow), 7/4 (beside), 12/14 (wide).
+ *
+ * Output: heading = weighted mean of the rule headings, taken as the dominant rule's heading
+ * plus the weighted mean of the wrapped differences to it (correct across +-180 deg, no
+ * trigonometry); surge = u_dock * sum w_k f_k (Table 2), clamped to [0, surge_max_mps]. The law
+ * does not use the current (survey: it guarantees the docking speed, not the heading).
+ * mode = DOCK_MODE_FUZZY_SECTION_BASE + dominant section (lowest index on a tie).
+ */
+#ifndef LIBDOCK_FUZZY_H
+#define LIBDOCK_FUZZY_H
+
+#include "libdock/dock_types.h"
+#include "libdock/dock_fuzzy_tables.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DOCK_FUZZY_ALONG_BREAKS 6  /**< number of along-range breakpoints */
+
+/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+typedef struct {
+    float dt_s;                          /**< guidance step [s] (0.1) */
+    float along_breaks_m[DOCK_FUZZY_ALONG_BREAKS]; /**< AR breakpoints b0..b5 [m] (-3, -1, 10, 20, 40, 60), strictly increasing */
+    float corridor_m[2];                 /**< FAR/MID corridor: full up to c0, zero from c1 [m] (5, 10) */
+    float near_corridor_m[2];            /**< NEAR corridor: full up to c0, zero from c1 [m] (1, 3) */
+    float behind_cross_m[4];             /**< behind: s0 < s1 < s2 < s3 [m] (2, 4, 8, 12) */
+    float surge_max_mps;                 /**< largest surge reference [m/s] (1.5) */
+} dock_fuzzy_params_t;
+
+/** State (caller-owned). */
+typedef struct {
+    uint32_t init_marker;                /**< DOCK_FUZZY_INIT_MARKER once initialised */
+    int32_t mode;                        /**< dock_mode_t after the last valid step */
+    float last_heading_ref_rad;          /**< last valid heading reference [rad] */
+    uint8_t has_output;                  /**< 1 once last_heading_ref_rad is valid */
+    float firing[DOCK_FUZZY_NUM_SECTIONS]; /**< firing strengths of the last valid step, [k-1] for section k */
+} dock_fuzzy_state_t;
+
+#define DOCK_FUZZY_INIT_MARKER 0x46555A59u  /**< "FUZY" */
+
+/** Writes the defaults. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_fuzzy_default_params(dock_fuzzy_params_t *params);
+
+/**
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt out of range,
+ *         c0 or s0 <= 0, surge_max_mps <= 0); DOCK_E_PARAM_ORDER (breakpoints not strictly increasing).
+ */
+dock_status_t dock_fuzzy_validate(const dock_fuzzy_params_t *params);
+
+/** Validates the params, then resets the state (on a validation error the marker is cleared). @return as validate; DOCK_E_NULL. */
+dock_status_t dock_fuzzy_init(dock_fuzzy_state_t *state, const dock_fuzzy_params_t *params);
+
+/** Forgets the last output and sets the init marker. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_fuzzy_reset(dock_fuzzy_state_t *state);
+
+/**
+ * Firing strengths of the 15 sections at (AR, CR) (no state; used by step, tests and tools).
+ * @param firing out: firing[k-1] for section k, sum 1
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_INPUT_NONFINITE (firing untouched). params not validated.
+ */
+dock_status_t dock_fuzzy_firing(const dock_fuzzy_params_t *params, float along_range_m,
+                                float cross_range_m, float firing[DOCK_FUZZY_NUM_SECTIONS]);
+
+/**
+ * One guidance step. Flags: DOCK_FLAG_MODE_CHANGED when the dominant section changes (also on the
+ * first valid step), DOCK_FLAG_OUTPUT_SATURATED when the surge is clamped, DOCK_FLAG_PAST_STATION
+ * (x >= 0), DOCK_FLAG_CURRENT_EXCEEDS_SPEED (|current| >= u_dock, informative only).
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_STATE; DOCK_E_INPUT_NONFINITE; DOCK_E_INPUT_RANGE; on
+ *         error the safe output (dock_common.h) is written and the state is untouched.
+ */
+dock_status_t dock_fuzzy_step(dock_fuzzy_state_t *state, const dock_fuzzy_params_t *params,
+                              const dock_input_t *input, dock_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_FUZZY_H */

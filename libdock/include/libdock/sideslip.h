@@ -1,0 +1,115 @@
+/**
+ * @file sideslip.h
+ * @brief Sideslip docking guidance (survey Section III-F, eqs. 13-21, after Park et al., ref. [33]).
+ *
+ * Phases (dock_mode_t):
+ *  - DOCK_MODE_SS_CROSS_TRACK: cross-track PID (dock_pid.h) on e = y_B, psi_d = -PID(e) = beta.
+ *    Change point 1 ("beta has settled"): for settle_time_s without interruption
+ *    |e| <= settle_cross_track_m and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
+ *    At change point 1 the offset y_off is planned (and frozen) on the side the current comes from:
+ *      y_off = -offset_m * sgn(v_c) * clamp((|v_c| - current_dead_mps) /
+ *                                           (current_full_mps - current_dead_mps), 0, 1)
+ *    (v_c = current_y_mps: a current towards +y comes from the -y side). Negligible current
+ *    (|v_c| <= current_dead_mps) gives y_off = 0: the slide-out is skipped and the law goes straight
+ *    on to SS_PARALLEL on the centre line; the offset grows continuously with |v_c|.
+ *  - DOCK_MODE_SS_SLIDE_OUT: heading held at beta_1 (the PID output at change point 1), surge
+ *    raised to min(slide_surge_gain * u_dock, surge_max_mps). With the crab angle pointing into the
+ *    current, the extra speed carries the vehicle upstream. Change point 2: y_B reaches y_off
+ *    ((y_B - y_off) sgn(y_off) <= 0). Abort (also to SS_PARALLEL) when the vehicle drifts the wrong
+ *    way by more than settle_cross_track_m. The PID is stepped with zero error here (integral and
+ *    previous error kept: no derivative kick at change point 2).
+ *  - DOCK_MODE_SS_PARALLEL: the PID on e = y_B - y_off (path parallel to the axis), surge u_dock.
+ *  - DOCK_MODE_SS_FINAL (change point 3: d = -x_B <= final_distance_m, entered from any phase):
+ *    with the vector from the AUV to the station e_x = -x_B, e_y = -y_B, rho = |(e_x, e_y)|,
+ *    chi_s = atan2(e_y, e_x) (line-of-sight bearing to the station) and the values at the start
+ *    of the manoeuvre (index 0), beta_0 = the heading reference of the previous step:
+ *      w1 = max(e_x,0) / max(e_x, e_x0, eps),  w2 = |e_y| / max(|e_y|, |e_y0|, lateral_floor_m),
+ *      w3 = rho / max(rho, rho0, eps)                                  (eqs. 16-18, in [0, 1])
+ *      alpha = (1 - w2) psi_D + w2 chi_s,  gamma = (1 - w1) psi_D + w1 beta_0,
+ *      psi_d = (1 - w3) alpha + w3 gamma,  psi_D = 0,  surge u_dock.
+ *    Our reading (docs/conventions.md asks for the end points): the printed (19) has beta_0 where
+ *    psi_D must stand and (20) w2 where w1 must stand. Then psi_d = beta_0 when the manoeuvre starts
+ *    (w1 = w2 = w3 = 1), psi_d -> psi_D = 0 as rho -> 0 (w1, w2, w3 -> 0), continuous in between.
+ * Flags: DOCK_FLAG_MODE_CHANGED (also on the first valid step), PID flags, DOCK_FLAG_OUTPUT_SATURATED
+ * (slide-out surge clamped), DOCK_FLAG_PAST_STATION, DOCK_FLAG_CURRENT_EXCEEDS_SPEED (informative).
+ */
+#ifndef LIBDOCK_SIDESLIP_H
+#define LIBDOCK_SIDESLIP_H
+
+#include "libdock/dock_pid.h"
+#include "libdock/dock_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DOCK_SIDESLIP_INIT_MARKER 0x53534C50u /**< "SSLP" */
+#define DOCK_SIDESLIP_EPS_M 1.0e-3f          /**< floor of the e_x and rho denominators [m] */
+
+/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+typedef struct {
+    float dt_s;                    /**< guidance step [s] (0.1) */
+    float kp_rad_per_m;            /**< PID kp [rad/m] (0.18) */
+    float ki_rad_per_m_s;          /**< PID ki [rad/(m s)] (0.004) */
+    float kd_rad_s_per_m;          /**< PID kd [rad s/m] (0.3) */
+    float integral_limit_rad;      /**< |ki*I| limit [rad] (0.9) */
+    float heading_limit_rad;       /**< |beta| limit [rad], (0, pi/2] (1.2217: 70 deg) */
+    float settle_cross_track_m;    /**< change point 1: |e| bound [m] (0.5) */
+    float settle_lateral_speed_mps; /**< change point 1: |dy/dt| over ground bound [m/s] (0.02) */
+    float settle_rate_radps;       /**< change point 1: |d beta/dt| bound [rad/s] (0.005) */
+    float settle_time_s;           /**< change point 1: time both hold [s] (10) */
+    float offset_gain;             /**< k_off of the planned offset [1] (0.8) */
+    float offset_max_m;            /**< largest |y_off| [m] (15) */
+    float slide_surge_gain;        /**< slide-out surge / u_dock [1] (1.5), >= 1 */
+    float slide_max_time_s;        /**< longest slide-out before SS_PARALLEL takes over [s] (120) */
+    float surge_max_mps;           /**< largest surge reference [m/s] (1.5) */
+    float final_distance_m;        /**< change point 3, d = -x_B [m] (20) */
+    float lateral_floor_m;         /**< floor of the w2 denominator [m] (1.0), > 0 */
+} dock_sideslip_params_t;
+
+/** State (caller-owned). */
+typedef struct {
+    uint32_t init_marker;          /**< DOCK_SIDESLIP_INIT_MARKER once initialised */
+    int32_t mode;                  /**< dock_mode_t after the last valid step */
+    dock_pid_state_t pid;          /**< cross-track PID */
+    float last_heading_ref_rad;    /**< last valid heading reference [rad] */
+    uint8_t has_output;            /**< 1 once last_heading_ref_rad is valid */
+    float settle_timer_s;          /**< time the change-point-1 conditions have held [s] */
+    float beta_hold_rad;           /**< beta_1, held during the slide-out [rad] */
+    float offset_y_m;              /**< y_off planned at change point 1 [m] */
+    float beta0_rad;               /**< beta_0 at change point 3 [rad] */
+    float ex0_m;                   /**< e_x,0 [m] */
+    float ey0_m;                   /**< |e_y,0| [m] */
+    float rho0_m;                  /**< rho_0 [m] */
+} dock_sideslip_state_t;
+
+/** Writes the defaults. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_sideslip_default_params(dock_sideslip_params_t *params);
+
+/**
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt, negative gain or
+ *         limit, heading limit outside (0, pi/2], settle bounds <= 0 / time < 0, offset < 0,
+ *         current_dead < 0, slide_surge_gain < 1, surge_max <= 0, final_distance <= 0,
+ *         lateral_floor <= 0); DOCK_E_PARAM_ORDER (current_full <= current_dead).
+ */
+dock_status_t dock_sideslip_validate(const dock_sideslip_params_t *params);
+
+/** Validates, then resets (marker cleared on a validation error). @return as validate; DOCK_E_NULL. */
+dock_status_t dock_sideslip_init(dock_sideslip_state_t *state, const dock_sideslip_params_t *params);
+
+/** PID zeroed, mode UNINIT, no held heading, marker set. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_sideslip_reset(dock_sideslip_state_t *state);
+
+/**
+ * One guidance step.
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_STATE; the validate error; DOCK_E_INPUT_NONFINITE /
+ *         DOCK_E_INPUT_RANGE. On every error the safe output is written, the state untouched.
+ */
+dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sideslip_params_t *params,
+                                 const dock_input_t *input, dock_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_SIDESLIP_H */

@@ -1,0 +1,109 @@
+/**
+ * @file sliding_path.h
+ * @brief Sliding-path docking guidance (survey Section III-G, eqs. 22-38, after Sans-Muntadas et
+ *        al., ref. [34]): ILOS on an approach path offset into the current, then a straight
+ *        sliding path to the funnel on which ILOS and speed-regulated guidance (SRG) alternate
+ *        through a hysteresis (dock_ilos.h, dock_hysteresis.h).
+ *
+ *  - DOCK_MODE_SP_APPROACH: tan(chi_s) = v_c / u_dock (24), y_a = -l sin(chi_s) (25): the path
+ *    y = y_a lies on the side the current comes from. ILOS (22)-(23) with y = y_B - y_a, path
+ *    angle 0, surge u_dock. y_a follows the current estimate until change point 2.
+ *  - Change point 2: the along-track distance d = -x_B reaches slide_length_m (l). The sliding
+ *    path is the line from P_cp2 = (x_B, y_B) to the target (slide_target_x_m, 0), the funnel
+ *    entrance ("a straight line that leads to the entrance of the DS"):
+ *      a = (0 - y_cp2) / (x_t - x_cp2), b = 0 - a x_t             (29)-(30)
+ *    (if x_t - x_cp2 < DOCK_SLIDING_MIN_LENGTH_M the line is the station axis, a = b = 0).
+ *    The hysteresis state is reset (outside) at change point 2; the phase does not go back.
+ *  - Zones (31)-(36) on the vertical offset e_v = y_B - (a x_B + b): SRG is entered when
+ *    |e_v| < srg_enter_half_width_m (phi_dock/4) and left when |e_v| > srg_leave_half_width_m
+ *    (phi_dock/2).
+ *  - DOCK_MODE_SP_SLIDE_ILOS: ILOS on the sliding line, cross-track e_v cos(theta), path angle
+ *    theta = atan(a), surge u_dock.
+ *  - DOCK_MODE_SP_SLIDE_SRG: psi_d = 0 (26, 37);
+ *      e = -sgn_s(v_c) e_v,  sgn_s(v) = clamp(v / current_sign_ref_mps, -1, 1)
+ *      S_c = u_m (2/pi) atan(k_u e)    (27, atan: S_c saturates at +-u_m), u_m = srg_max_ratio u_dock
+ *      u_srg = u_dock - u_c - S_c      (28, through the water along x of {D})
+ *    Sign of e: with psi = 0 the track over ground has slope v_c / (u_dock - S_c). A vehicle that
+ *    the current has not yet carried far enough (e > 0: below the line for v_c > 0) must slow down
+ *    (S_c > 0) to drift more per metre of advance; one carried too far speeds up (S_c < 0). So
+ *    d(e_v)/dt has the sign of -e_v: SRG converges onto the line (tests/libdock/test_sliding_path.c).
+ *    Output (38) is the surge over ground along body x: the body-x ground speed is the through-water
+ *    speed plus the body-x current, u_ref = u_srg + u_c cos(psi) + v_c sin(psi) (psi measured),
+ *    which with psi = 0 is u_dock - S_c. Clamped to [0, surge_max_mps].
+ * Flags: DOCK_FLAG_MODE_CHANGED (also on the first valid step), DOCK_FLAG_INTEGRATOR_LIMITED (ILOS),
+ * DOCK_FLAG_OUTPUT_SATURATED (surge clamped), DOCK_FLAG_PAST_STATION, DOCK_FLAG_CURRENT_EXCEEDS_SPEED.
+ */
+#ifndef LIBDOCK_SLIDING_PATH_H
+#define LIBDOCK_SLIDING_PATH_H
+
+#include "libdock/dock_hysteresis.h"
+#include "libdock/dock_ilos.h"
+#include "libdock/dock_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DOCK_SLIDING_PATH_INIT_MARKER 0x534C4450u /**< "SLDP" */
+#define DOCK_SLIDING_MIN_LENGTH_M 1.0f           /**< shortest sliding line [m] */
+
+/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+typedef struct {
+    float dt_s;                    /**< guidance step [s] (0.1) */
+    float lookahead_m;             /**< ILOS Delta [m] (5.5) */
+    float sigma;                   /**< ILOS sigma [1] (0.5) */
+    float integral_limit_m;        /**< ILOS |y_int| limit [m] (25) */
+    float slide_length_m;          /**< l [m] (20), > 0 */
+    float slide_target_x_m;        /**< x of the end of the sliding line [m] (-0.7, funnel mouth), in (-l, 0] */
+    float srg_enter_half_width_m;  /**< enter SRG below this |e_v| [m] (0.25 = phi_dock/4) */
+    float srg_leave_half_width_m;  /**< leave SRG above this |e_v| [m] (0.5 = phi_dock/2) */
+    float srg_gain_per_m;          /**< k_u [1/m] (2.0) */
+    float srg_max_ratio;           /**< u_m / u_dock [1] (0.5), in [0, 1] */
+    float current_sign_ref_mps;    /**< |v_c| from which the SRG sign is full [m/s] (0.05), > 0 */
+    float surge_max_mps;           /**< largest surge reference [m/s] (1.5) */
+} dock_sliding_path_params_t;
+
+/** State (caller-owned). */
+typedef struct {
+    uint32_t init_marker;          /**< DOCK_SLIDING_PATH_INIT_MARKER once initialised */
+    int32_t mode;                  /**< dock_mode_t after the last valid step */
+    dock_ilos_state_t ilos;        /**< ILOS integral (kept across the phases) */
+    dock_hysteresis_state_t zone;  /**< SRG band */
+    float last_heading_ref_rad;    /**< last valid heading reference [rad] */
+    uint8_t has_output;            /**< 1 once last_heading_ref_rad is valid */
+    float line_a;                  /**< sliding line slope a [1] */
+    float line_b_m;                /**< sliding line intercept b [m] */
+    float approach_offset_m;       /**< y_a of the last approach step [m] */
+} dock_sliding_path_state_t;
+
+/** Writes the defaults. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_sliding_path_default_params(dock_sliding_path_params_t *params);
+
+/**
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt, ILOS params,
+ *         l <= 0, target outside (-l, 0], band widths <= 0, k_u < 0, ratio outside [0, 1],
+ *         sign reference <= 0, surge_max <= 0); DOCK_E_PARAM_ORDER (enter >= leave).
+ */
+dock_status_t dock_sliding_path_validate(const dock_sliding_path_params_t *params);
+
+/** Validates, then resets (marker cleared on a validation error). @return as validate; DOCK_E_NULL. */
+dock_status_t dock_sliding_path_init(dock_sliding_path_state_t *state,
+                                     const dock_sliding_path_params_t *params);
+
+/** ILOS and band reset, mode UNINIT, no held heading, marker set. @return DOCK_OK; DOCK_E_NULL. */
+dock_status_t dock_sliding_path_reset(dock_sliding_path_state_t *state);
+
+/**
+ * One guidance step.
+ * @return DOCK_OK; DOCK_E_NULL; DOCK_E_STATE; the validate error; DOCK_E_INPUT_NONFINITE /
+ *         DOCK_E_INPUT_RANGE. On every error the safe output is written, the state untouched.
+ */
+dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
+                                     const dock_sliding_path_params_t *params,
+                                     const dock_input_t *input, dock_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIBDOCK_SLIDING_PATH_H */
