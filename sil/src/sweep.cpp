@@ -940,9 +940,22 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
     auto stop_requested = [&]() {
         return abort.load() || (options.stop != nullptr && options.stop->load());
     };
+    auto record_error = [&](const std::string& what) {
+        std::lock_guard<std::mutex> g(mu);
+        if (run_error.empty()) run_error = what;
+        abort = true;
+    };
     auto worker = [&]() {
-        if (options.thread_init) options.thread_init();
-        while (!stop_requested()) {
+        bool ready = true;
+        if (options.thread_init) {
+            try {
+                options.thread_init();
+            } catch (const std::exception& e) {
+                record_error(std::string("worker thread set-up: ") + e.what());
+                ready = false;
+            }
+        }
+        while (ready && !stop_requested()) {
             std::size_t n = next.fetch_add(1);
             if (n >= pending.size()) break;
             const WorkItem& w = work[pending[n]];
@@ -964,13 +977,19 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
                 std::lock_guard<std::mutex> g(mu);
                 queue.push_back(std::move(r));
             } catch (const std::exception& e) {
-                std::lock_guard<std::mutex> g(mu);
-                if (run_error.empty()) run_error = "run " + to_string(w.key) + ": " + e.what();
-                abort = true;
+                record_error("run " + to_string(w.key) + ": " + e.what());
+            } catch (...) {
+                record_error("run " + to_string(w.key) + ": unknown exception");
             }
             cv.notify_one();
         }
-        if (options.thread_cleanup) options.thread_cleanup();
+        if (options.thread_cleanup) {
+            try {
+                options.thread_cleanup();
+            } catch (const std::exception& e) {
+                record_error(std::string("worker thread clean-up: ") + e.what());
+            }
+        }
         {
             std::lock_guard<std::mutex> g(mu);
             --workers_left;

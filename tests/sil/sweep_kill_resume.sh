@@ -74,6 +74,11 @@ n_ref=$(count "$work/ref/results.lcmlog")
 [[ $n_ref -eq $total ]] || fail "reference sweep has $n_ref results, want $total"
 echo "reference: $n_ref runs in $(echo "$t1 - $t0" | bc) s; $(tail -n 1 "$work/ref.err")"
 
+# 1b. the same sweep on one thread: the results must not depend on the number of threads
+"$bin" --out "$work/ref1" "${sweep[@]}" --jobs 1 --quiet 2>"$work/ref1.err" || fail "one-thread reference sweep failed"
+n=$(compare "$work/ref/results.lcmlog" "$work/ref1/results.lcmlog") || fail "2-job and 1-job result sets differ"
+echo "jobs: 2-job and 1-job sweeps hold the same $n results"
+
 # 2. the same sweep, throttled, killed with SIGKILL once its first results are on disk
 "$bin" --out "$work/kill" "${sweep[@]}" "${throttle[@]}" --quiet 2>"$work/killed.err" &
 pid=$!

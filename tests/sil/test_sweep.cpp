@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -702,6 +703,43 @@ START_TEST(test_run_error_stops_and_resumes) {
 }
 END_TEST
 
+START_TEST(test_thread_init_failure) {
+    TmpDir tmp;
+    sil::SweepOptions o = quiet_options(tmp.sub("s"), 2);
+    o.thread_init = [] { throw std::runtime_error("no ODE"); };
+    sil::SweepSummary s = sil::run_sweep(small_request(), o, fake_run);
+    ck_assert_str_eq(s.error.c_str(), "worker thread set-up: no ODE");
+    ck_assert_int_eq(s.executed, 0);
+    ck_assert_int_eq(s.remaining, 72);
+}
+END_TEST
+
+START_TEST(test_progress_and_messages) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    std::ostringstream log;
+    sil::SweepOptions o = quiet_options(dir, 2);
+    o.log = &log;
+    o.progress_line = true;
+    o.progress_tty = false;  // a line per 10 s and a final one
+    sil::run_sweep(small_request(), o, fake_run);
+    ck_assert_msg(log.str().find("dock-sweep: 72/72 runs (100.0%), ") != std::string::npos, "%s", log.str().c_str());
+    ck_assert_msg(log.str().find("ETA 0s\n") != std::string::npos, "%s", log.str().c_str());
+    // a resume announces what it skips; a torn tail is reported with its byte offset
+    std::string bytes = read_file(dir + "/results.lcmlog");
+    write_file(dir + "/results.lcmlog", bytes.substr(0, bytes.size() - 5));
+    std::ostringstream log2;
+    o.log = &log2;
+    o.progress_line = false;
+    sil::run_sweep(small_request(), o, fake_run);
+    const std::string m = log2.str();
+    ck_assert_msg(m.find("torn event (") != std::string::npos && m.find("kept 71 events, truncated the file to ") != std::string::npos,
+                  "%s", m.c_str());
+    ck_assert_msg(m.find("71 of 72 runs already finished, 1 to run") != std::string::npos, "%s", m.c_str());
+    ck_assert_msg(m.find("runs/s") == std::string::npos, "progress line printed although off: %s", m.c_str());
+}
+END_TEST
+
 START_TEST(test_per_run_logs) {
     TmpDir tmp;
     const std::string dir = tmp.sub("s");
@@ -856,6 +894,8 @@ static Suite* sweep_suite() {
         {"corrupt_event_in_the_middle", test_corrupt_event_in_the_middle},
         {"foreign_run_in_log", test_foreign_run_in_log},
         {"run_error_stops_and_resumes", test_run_error_stops_and_resumes},
+        {"thread_init_failure", test_thread_init_failure},
+        {"progress_and_messages", test_progress_and_messages},
         {"per_run_logs", test_per_run_logs},
         {"directory_lock", test_directory_lock},
         {"cli_errors", test_cli_errors},
