@@ -82,7 +82,7 @@ struct Result {
 };
 
 Result run_approach(const Kinematic& kin, int trial, const sil::SensorParams& sp, double duration_s = 290.0,
-                    double prior_offset_m = 0.0, double prior_sigma_m = 5.0) {
+                    double prior_offset_m = 0.0, double prior_sigma_m = 5.0, int nav_every = 1) {
     const std::uint64_t seed = sil::derive_seed(2, 1, 40, trial);
     sil::SensorSuite sensors(sp, kDt, seed);
     sil::Navigation nav(sil::default_navigation_params(sp));
@@ -97,6 +97,8 @@ Result run_approach(const Kinematic& kin, int trial, const sil::SensorParams& sp
     nav.reset(2, prior);
     Result r;
     const int n = static_cast<int>(std::lround(duration_s / kDt));
+    bool pending_fix = false;
+    bool pending_outlier = false;
     for (int k = 0; k <= n; ++k) {
         const double t = k * kDt;
         const sil::SensorTruth truth = kin.at(t);
@@ -107,18 +109,22 @@ Result run_approach(const Kinematic& kin, int trial, const sil::SensorParams& sp
         if (o.has_dvl) {
             nav.on_dvl(o.dvl);
         }
-        const std::int32_t rej_before = nav.estimate().usbl_fixes_rejected;
-        bool fix_outlier = false;
         if (o.has_usbl) {
             nav.on_usbl(o.usbl);
-            fix_outlier = o.usbl.is_outlier != 0;
-            r.outliers_delivered += fix_outlier;
+            pending_outlier = o.usbl.is_outlier != 0;
+            pending_fix = true;
+            r.outliers_delivered += pending_outlier;
         }
+        if (k % nav_every != 0) {
+            continue;  // the navigation runs at a lower rate than the sensors (as in the run loop)
+        }
+        const std::int32_t rej_before = nav.estimate().usbl_fixes_rejected;
         const dock::nav_estimate_t& e = nav.step(t);
-        if (o.has_usbl) {
+        if (pending_fix) {
             const bool rejected = e.usbl_fixes_rejected > rej_before;
-            r.outliers_rejected += (fix_outlier && rejected);
-            r.good_rejected += (!fix_outlier && rejected);
+            r.outliers_rejected += (pending_outlier && rejected);
+            r.good_rejected += (!pending_outlier && rejected);
+            pending_fix = false;
         }
         const double ex = e.x_m - truth.pos_m[0];
         const double ey = e.y_m - truth.pos_m[1];
@@ -210,6 +216,39 @@ START_TEST(test_filter_consistency_straight_approach) {
     ck_assert(static_cast<double>(cur_in) / cur_n >= 0.95);
     ck_assert(outl > 0 && outl_rej >= (outl * 9) / 10);
     ck_assert(good_rej <= used / 100 + 1);
+}
+END_TEST
+
+START_TEST(test_filter_at_run_loop_rate) {
+    // Sensors every 0.01 s, navigation every 0.05 s (the run loop's control rate, sil/loop.hpp).
+    const Kinematic kin{-0.4, 0.4, -3.0};
+    long steps = 0, in99 = 0;
+    double nees = 0.0, cur_max = 0.0;
+    for (int tr = 0; tr < 5; ++tr) {
+        const Result r = run_approach(kin, 100 + tr, sil::default_sensor_params(), 290.0, 0.0, 5.0, 5);
+        steps += r.steps;
+        in99 += r.inside99;
+        nees += r.nees_sum;
+        cur_max = std::fmax(cur_max, r.cur_err_max_after60);
+        ck_assert_int_eq(r.stats.usbl_stale, 0);
+    }
+    std::printf("filter at 20 Hz, 5 trials, current (-0.4, 0.4) m/s: mean NEES %.3f, NEES <= chi2(0.99) in %.1f %%, "
+                "current max err after 60 s %.4f m/s\n",
+                nees / steps, 100.0 * in99 / steps, cur_max);
+    ck_assert(static_cast<double>(in99) / steps >= 0.95);
+    ck_assert(cur_max < 0.01);
+}
+END_TEST
+
+START_TEST(test_default_params_matched) {
+    sil::SensorParams sp = sil::default_sensor_params();
+    sp.usbl.bearing_sigma_rad = 0.01;
+    sp.dvl.rate_hz = 4.0;
+    const sil::NavigationParams np = sil::default_navigation_params(sp);
+    ck_assert(np.usbl_bearing_sigma_rad == 0.01);
+    ck_assert_double_eq_tol(np.dvl_period_s, 0.25, 1e-15);
+    ck_assert(np.heading_sigma_rad == sp.ahrs_depth.heading_sigma_rad);
+    ck_assert(np.dvl_water_sigma_mps == sp.dvl.water_sigma_mps);
 }
 END_TEST
 
@@ -432,6 +471,7 @@ Suite* navigation_suite() {
     TCase* tc = tcase_create("filter");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_filter_consistency_straight_approach);
+    tcase_add_test(tc, test_filter_at_run_loop_rate);
     tcase_add_test(tc, test_outliers_rejected);
     tcase_add_test(tc, test_reinit_after_wrong_prior);
     tcase_add_test(tc, test_bottom_lock_loss_fallback);
@@ -442,6 +482,7 @@ Suite* navigation_suite() {
     tcase_add_test(tc, test_level1_pass_through);
     tcase_add_test(tc, test_non_finite_inputs_rejected);
     tcase_add_test(tc, test_invalid_arguments);
+    tcase_add_test(tc, test_default_params_matched);
     suite_add_tcase(s, tc);
     return s;
 }
