@@ -146,6 +146,12 @@ def main(argv=None):
     warnings.simplefilter("ignore", LogWarning)  # the readers' warnings are printed as notes
     try:
         return args.func(args)
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+        try:
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            pass
+        return 1
     except (LogError, SweepError) as exc:
         print(f"dock-tools: error: {exc}", file=sys.stderr)
     except OSError as exc:
