@@ -170,3 +170,26 @@ def test_cli_truncated_results_warns_and_scores(tmp_path):
     assert cp.returncode == 0, cp.stderr
     assert f"incomplete last event at byte {offs[4]}" in cp.stderr
     assert '"runs": 4' in cp.stdout
+
+
+def test_run_log_with_wrong_contents_on_a_channel(tmp_path):
+    # PLANT_TRUTH carrying a guidance_ref_t: the run-log reader names the event's offset.
+    tr = dock.plant_truth_t()
+    p = write_log(tmp_path / "run.lcmlog", [("PLANT_TRUTH", tr, 0), ("PLANT_TRUTH", dock.guidance_ref_t(), 1)])
+    offs = event_offsets(p)
+    with pytest.raises(LogError, match="does not decode as plant_truth_t") as ei:
+        logio.read_run_log(p)
+    assert ei.value.offset == offs[1]
+    # the results reader filters on the channel first: no PLANT_TRUTH decoding, only "no RUN_RESULT"
+    with pytest.raises(LogError, match="no RUN_RESULT events"):
+        logio.read_results(p)
+
+
+def test_scoring_benchmark_runs_on_a_small_study(tmp_path):
+    from libdock_tools.bench import format_bench, run_bench
+    # 1 level x 2 methods x 3 x 3 currents x 2 trials = 36 runs
+    r = run_bench(work_dir=str(tmp_path / "b"), repeats=1, keep=True, levels=(1,), methods=(1, 2),
+                  currents=[-0.1, 0.0, 0.1], trials=2)
+    assert r["runs"] == 36 and r["scored_runs"] == 36
+    assert r["total_s"] > 0 and "read + score" in format_bench(r)
+    assert (tmp_path / "b" / "results.lcmlog").is_file()

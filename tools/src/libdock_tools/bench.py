@@ -14,15 +14,16 @@ from .sweep import load_manifest, summarise
 GOAL_S = 10.0
 
 
-def run_bench(work_dir=None, repeats=3, keep=False):
-    """Returns a dict of figures (seconds, counts). Prints nothing."""
+def run_bench(work_dir=None, repeats=3, keep=False, **synth_kw):
+    """Returns a dict of figures (seconds, counts). Prints nothing. synth_kw (levels, methods,
+    currents, trials) shrinks the synthetic study; the default is the full 85,050-run study."""
     tmp = None
     if work_dir is None:
         tmp = tempfile.TemporaryDirectory(prefix="dock-bench-")
         work_dir = tmp.name
     try:
         t0 = time.perf_counter()
-        n = synth.write_sweep_dir(work_dir)
+        n = synth.write_sweep_dir(work_dir, **synth_kw)
         t_write = time.perf_counter() - t0
         rpath = os.path.join(work_dir, "results.lcmlog")
         size = os.path.getsize(rpath)
