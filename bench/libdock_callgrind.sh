@@ -48,6 +48,7 @@ for method in pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-pat
     --toggle-collect=dock_law_step "$bench" "$method" "$max_steps" > /dev/null 2> "$out/valgrind.$method.dispatch.log" \
     || { cat "$out/valgrind.$method.dispatch.log"; echo "libdock_callgrind: $method dispatch run failed"; exit 1; }
   steps="$(awk '{print $2}' <<< "$res")"
+  echo "$steps" > "$out/steps.$method"
   ir_law="$(total_ir "$cg_law")"
   ir_disp="$(total_ir "$cg_disp")"
   if [ -z "$ir_law" ] || [ "$ir_law" -eq 0 ] || [ "$steps" -eq 0 ]; then
@@ -65,6 +66,21 @@ for method in pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-pat
   fi
   printf '%-13s %6s %12s %12s %10s %11s  %s\n' "$method" "$steps" "$per_law" "$per_disp" "$sbytes" "$skind" "$verdict"
 done
+if command -v callgrind_annotate > /dev/null; then
+  echo
+  echo "where the instructions go: inclusive Ir per step of the libdock functions each step calls"
+  for method in pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path; do
+    fn="dock_${method//-/_}_step"
+    steps="$(cat "$out/steps.$method")"
+    callgrind_annotate --inclusive=yes --threshold=100 "$out/callgrind.$method.law.out" 2> /dev/null \
+      | awk -v steps="$steps" -v fn="$fn" '
+          /:dock_[a-z0-9_]+ / {
+            ir = $1; gsub(",", "", ir); name = $0; sub(/^.*:/, "", name); sub(/ .*$/, "", name);
+            if (name != fn && name != "dock_law_step") parts = parts sprintf(" %s %d,", name, ir / steps)
+          }
+          END { sub(/,$/, "", parts); printf "  %-13s%s\n", substr(fn, 6, length(fn) - 10), parts }'
+  done
+fi
 echo
 echo "stack frames of every libdock function at -O2 on x86-64 (-fstack-usage; own frame, callees not included):"
 find "$sudir" -name '*.su' -exec cat {} + | awk -F'\t' '{n = split($1, a, ":"); printf "  %-40s %5s  %s\n", a[n], $2, $3}'

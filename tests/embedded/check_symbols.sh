@@ -2,9 +2,13 @@
 # Heap / stdio / libc proof for a libdock archive.
 #   check_symbols.sh <nm> <libdock.a>
 # Lists the symbols the archive needs from outside itself (nm -u over every member, minus the
-# symbols some member defines) and fails on any that is not a single-precision libm function or a
-# libgcc arithmetic helper. malloc/calloc/realloc/free, printf and the rest of stdio are named
-# explicitly; anything else (memcpy, strcmp, a double-precision sin, __stack_chk_fail, ...) fails too.
+# symbols some member defines) and fails on any that is not a single-precision libm function, a
+# libgcc arithmetic helper, or one of memcpy/memmove/memset/memcmp. Those four are the functions
+# GCC itself may emit calls to (e.g. a zeroing loop becomes memset at -O2) and that, as GCC's
+# manual says ("Language Standards Supported by GCC"), every freestanding environment must provide;
+# they are listed separately so that a reader sees them. malloc/calloc/realloc/free, printf and the
+# rest of stdio are named explicitly; anything else (strcmp, a double-precision sin,
+# __stack_chk_fail, ...) fails too.
 set -euo pipefail
 if [ "$#" -ne 2 ]; then
   echo "usage: $0 <nm> <libdock.a>" >&2
@@ -27,6 +31,7 @@ libm_float='^(acosf|asinf|atanf|atan2f|cosf|sinf|tanf|acoshf|asinhf|atanhf|coshf
 # libgcc arithmetic helpers: ARM EABI (__aeabi_fadd, __aeabi_d2f, __aeabi_idiv, ...) and the
 # generic soft-float / integer ones (__addsf3, __fixsfsi, __floatsisf, __divdi3, __udivmoddi4, ...).
 libgcc='^(__aeabi_[a-z0-9]+|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord|fix|fixuns|float|floatun|extend|trunc|pow[a-z]*)[a-z]*[sdt]f[0-9a-z]*|__(u?div|u?mod|u?divmod|mul|ashl|ashr|lshr|clz|ctz|popcount|ffs|bswap)[a-z]*(si|di|ti)[0-9]*)$'
+compiler_required='^(memcpy|memmove|memset|memcmp)$'
 heap='^(malloc|calloc|realloc|free|aligned_alloc|posix_memalign|memalign|valloc|pvalloc|reallocarray|_malloc_r|_calloc_r|_realloc_r|_free_r|sbrk|_sbrk|brk)$'
 stdio='^(_IO_.*|.*printf.*|.*scanf.*|puts|putchar|putc|fputc|fputs|fwrite|fread|fopen|fclose|fflush|fgets|fgetc|getc|getchar|gets|perror|setbuf|setvbuf|stdin|stdout|stderr|_impure_ptr|__stdout|__stderr|_reent|__sF|_write|_read|write|read)$'
 
@@ -45,6 +50,8 @@ while IFS= read -r sym; do
     echo "ok   libm (float): $sym"
   elif [[ "$sym" =~ $libgcc ]]; then
     echo "ok   libgcc helper: $sym"
+  elif [[ "$sym" =~ $compiler_required ]]; then
+    echo "ok   compiler-required freestanding function (emitted by GCC, no heap, no I/O): $sym"
   else
     echo "FAIL not a libm float function or a libgcc helper: $sym"
     status=1

@@ -7,7 +7,9 @@
 #   - runs the heap/stdio symbol check on the Arm archive,
 #   - prints arm-none-eabi-size of every member and the total,
 #   - prints the -fstack-usage figure of every function and fails if a *_step function uses more
-#     than LIBDOCK_STEP_STACK_LIMIT (256) bytes or has a dynamic (or bounded dynamic) frame.
+#     than LIBDOCK_STEP_STACK_LIMIT (256) bytes or has a dynamic (or bounded dynamic) frame,
+#   - prints the worst-case stack of every *_step through its libdock callees (-fcallgraph-info=su,
+#     stack_depth.py; libm frames not included) and fails on the same limit.
 #   cross_compile.sh <source-dir> <work-dir>
 set -euo pipefail
 if [ "$#" -ne 2 ]; then
@@ -35,7 +37,7 @@ echo "== configure (toolchain file cmake/arm-none-eabi.cmake)"
 cmake -S "$src/libdock" -B "$work/build" "${generator[@]}" \
   -DCMAKE_TOOLCHAIN_FILE="$src/cmake/arm-none-eabi.cmake" \
   -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG -fstack-usage $warnings" > "$work/configure.log" 2>&1 \
+  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG -fstack-usage -fcallgraph-info=su $warnings" > "$work/configure.log" 2>&1 \
   || { cat "$work/configure.log"; echo "cross_compile: configure failed"; exit 1; }
 echo "== build"
 cmake --build "$work/build" --verbose > "$work/build.log" 2>&1 \
@@ -105,6 +107,18 @@ echo "   $nstep *_step function(s) checked"
 if [ "$nstep" -eq 0 ]; then
   echo "FAIL no *_step function found"
   status=1
+fi
+
+echo "== worst-case stack of every *_step through its libdock callees (-fcallgraph-info=su; limit $limit)"
+mapfile -t cis < <(find "$work/build" -name '*.ci' | sort)
+if ! command -v python3 > /dev/null; then
+  echo "FAIL python3 not found (needed by stack_depth.py; Debian: python3)"
+  status=1
+elif [ "${#cis[@]}" -ne "$nsrc" ]; then
+  echo "FAIL expected $nsrc .ci files, found ${#cis[@]}"
+  status=1
+else
+  python3 "$here/stack_depth.py" "$limit" "${cis[@]}" || status=1
 fi
 if [ "$status" -ne 0 ]; then
   echo "cross_compile: FAILED"

@@ -1,0 +1,8 @@
+# bench_sil (S3): speed of the SIL loop against a bare ODE + hydrodynamics loop. Included by
+# bench/CMakeLists.txt (OPTIONAL). Needs the SIL bench (sil_core with run_one).
+if(TARGET sil_core)
+  add_executable(bench_sil "${CMAKE_CURRENT_LIST_DIR}/sil_bench.cpp")
+  target_link_libraries(bench_sil PRIVATE sil_core)
+  target_compile_features(bench_sil PRIVATE cxx_std_17)
+  target_compile_options(bench_sil PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endif()
