@@ -18,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -258,10 +259,53 @@ struct CommandInbox {
     }
 };
 
-void drain(lcm::LCM& lc) {
-    while (lc.handleTimeout(0) > 0) {
+// The one memq:// instance both sides publish on. memq drops a message on a channel nobody
+// subscribed to and queues every other one, so the bus counts what it queued and drain() hands
+// exactly that many messages to their handlers with handle_timeout(0), skipping the call (a
+// select + pipe read) when nothing is pending: LCM dominates the step's cost otherwise.
+class Bus {
+public:
+    Bus() : lc_("memq://") {
+        if (!lc_.good()) {
+            throw std::runtime_error("cannot create the memq:// LCM instance");
+        }
     }
-}
+    lcm::LCM& lcm() { return lc_; }
+    /// Every channel is delivered (the event log subscribes to all).
+    void listen_all() { all_ = true; }
+    /// Marks a channel as having a subscriber.
+    void listen(const char* channel) { listened_.push_back(channel); }
+    template <class Msg>
+    void publish(const char* channel, const Msg& msg) {
+        if (all_ || is_listened(channel)) {
+            lc_.publish(channel, &msg);
+            ++pending_;
+        }
+    }
+    void drain() {
+        for (; pending_ > 0; --pending_) {
+            if (lc_.handleTimeout(0) <= 0) {
+                throw std::logic_error("memq:// queue shorter than the messages published on it");
+            }
+        }
+    }
+    /// True if nothing is left on the queue (checked once at the end of a run).
+    bool empty() { return lc_.handleTimeout(0) == 0; }
+
+private:
+    bool is_listened(const char* channel) const {
+        for (const char* c : listened_) {
+            if (c == channel || std::strcmp(c, channel) == 0) {
+                return true;
+            }
+        }
+        return false;
+    }
+    lcm::LCM lc_;
+    std::vector<const char*> listened_;
+    bool all_ = false;
+    int pending_ = 0;
+};
 
 int64_t to_utime(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }
 
@@ -289,9 +333,10 @@ dock::run_result_t run_one(const RunSpec& spec) {
     Plant plant;
     const StationParams& station = plant.station().params();
     const VehicleParams& vehicle = plant.vehicle_params();
-    if (x0 + 0.5 * vehicle.length_m >= station.mouth_x_m - 0.5) {
-        throw std::invalid_argument("RunSpec: the start must put the nose at least 0.5 m in front of the mouth plane (x < " +
-                                    std::to_string(station.mouth_x_m - 0.5 - 0.5 * vehicle.length_m) + " m)");
+    const double nose_limit_x = station.mouth_x_m - 0.5;
+    if (x0 + 0.5 * vehicle.length_m > nose_limit_x) {
+        throw std::invalid_argument("RunSpec: the start must put the nose at least 0.5 m in front of the mouth plane (x <= " +
+                                    std::to_string(nose_limit_x - 0.5 * vehicle.length_m) + " m)");
     }
     const double distance = std::hypot(x0, y0);
     const double time_limit = (spec.time_limit_s > 0.0) ? spec.time_limit_s : automatic_time_limit_s(distance, u_dock);
@@ -309,6 +354,9 @@ dock::run_result_t run_one(const RunSpec& spec) {
     const int64_t ctl_every = steps_of(loop_rates::kControlPeriodS);
     const int64_t guid_every = steps_of(loop_rates::kGuidancePeriodS);
     const int64_t log_every = steps_of(loop_rates::kLogPeriodS);
+    if (guid_every % ctl_every != 0 || log_every % ctl_every != 0) {
+        throw std::logic_error("guidance and log periods must be whole numbers of control periods");
+    }
     const int64_t max_steps = static_cast<int64_t>(std::ceil(time_limit / dt - 1e-9));
 
     // Navigation prior (Levels 2/3): a surface fix of the start with a drawn error.
@@ -322,33 +370,37 @@ dock::run_result_t run_one(const RunSpec& spec) {
         prior.y_m += rng.normal(0.0, prior.sigma_m);
     }
 
-    LowLevelControlParams cparams = controller_params_for(vehicle, loop_rates::kControlPeriodS);
+    const LowLevelControlParams cparams = controller_params_for(vehicle, loop_rates::kControlPeriodS);
     GuidanceConfig gcfg;
     gcfg.method_id = spec.method_id;
     gcfg.dt_s = loop_rates::kGuidancePeriodS;
     gcfg.dock_speed_mps = u_dock;
     gcfg.yaw_rate_max_radps = cparams.yaw_rate_max_radps;
 
-    lcm::LCM lc("memq://");
-    if (!lc.good()) {
-        throw std::runtime_error("cannot create the memq:// LCM instance");
-    }
+    Bus bus;
+    lcm::LCM& lc = bus.lcm();
     const bool logging = !spec.log_path.empty();
     std::unique_ptr<LogWriter> log;
     if (logging) {
         log.reset(new LogWriter(spec.log_path));
         lc.subscribe(".*", &LogWriter::on_event, log.get());
+        bus.listen_all();
     }
 
     VehicleSide vehicle_side(spec.level, prior, gcfg, cparams);
     CommandInbox inbox;
     lc.subscribe(kChanCmd, &CommandInbox::on_cmd, &inbox);
+    bus.listen(kChanCmd);
     if (spec.level == 1) {
         lc.subscribe(kChanTruth, &VehicleSide::on_truth, &vehicle_side);
+        bus.listen(kChanTruth);
     } else {
         lc.subscribe(kChanUsbl, &VehicleSide::on_usbl, &vehicle_side);
         lc.subscribe(kChanDvl, &VehicleSide::on_dvl, &vehicle_side);
         lc.subscribe(kChanAhrs, &VehicleSide::on_ahrs, &vehicle_side);
+        bus.listen(kChanUsbl);
+        bus.listen(kChanDvl);
+        bus.listen(kChanAhrs);
     }
     std::unique_ptr<SensorSuite> sensors;
     if (spec.level >= 2) {
@@ -376,16 +428,16 @@ dock::run_result_t run_one(const RunSpec& spec) {
     r.time_limit_s = time_limit;
 
     // ---- outcome tracking
-    bool done = false;
     Outcome outcome = Outcome::Timeout;
-    bool entered = false;            // mouth crossed inside the mouth radius
+    bool entered = false;            // the nose crossed the mouth plane inside the mouth radius
     bool in_tube = false;
     double in_tube_since = 0.0;
     double best_nose_x = -1e300;
     double progress_time = 0.0;
-    double impulse = 0.0;            // m_T
+    double impulse = 0.0;            // m_T: thrusters' surge impulse from the mouth to the throat crossing
     int64_t contact_steps = 0;
     double peak_contact = 0.0;
+    const double mouth_x = station.mouth_x_m;
     const double mouth_r = station.mouth_radius_m;
     const double throat_r = station.throat_radius_m;
 
@@ -399,11 +451,10 @@ dock::run_result_t run_one(const RunSpec& spec) {
         m.speed_mps = c.speed_mps;
         m.vel_x_mps = c.vel_x_mps;
         m.vel_y_mps = c.vel_y_mps;
-        lc.publish(kChanSection, &m);
+        bus.publish(kChanSection, m);
     };
 
     PlantTruth prev = plant.truth();
-    NoseSample prev_nose = nose_sample(prev);
     int64_t k = 0;
     for (;; ++k) {
         const int64_t utime = k * dt_us;
@@ -411,56 +462,56 @@ dock::run_result_t run_one(const RunSpec& spec) {
         if (logging) {
             log->set_time(utime);
         }
-        // ---- plant side
+        // ---- plant side: advance with the held setpoints, observe, publish
         if (k > 0) {
             try {
                 plant.step(dt, inbox.setpoints);
             } catch (const std::runtime_error&) {
-                outcome = Outcome::Diverged;
-                done = true;
+                outcome = Outcome::Diverged;  // the plant's state became non-finite
                 break;
             }
         }
         const PlantTruth& truth = plant.truth();
-        const bool finite = std::isfinite(truth.pos_m[0]) && std::isfinite(truth.pos_m[1]) &&
-                            std::isfinite(truth.pos_m[2]) && std::isfinite(truth.nose_m[0]) &&
-                            std::isfinite(truth.nose_m[1]) && std::isfinite(truth.rpy_rad[2]);
-        if (!finite || std::hypot(truth.pos_m[0], truth.pos_m[1]) > outcome_rules::kDivergedM) {
+        if (!(std::isfinite(truth.pos_m[0]) && std::isfinite(truth.pos_m[1]) && std::isfinite(truth.nose_m[0]) &&
+              std::isfinite(truth.rpy_rad[2])) ||
+            std::hypot(truth.pos_m[0], truth.pos_m[1]) > outcome_rules::kDivergedM) {
             outcome = Outcome::Diverged;
-            done = true;
             break;
         }
-        const NoseSample nose = nose_sample(truth);
 
-        // thruster impulse between the crossings (trapezoid, cut at the crossing fractions)
-        double seg_lo = 0.0;
-        double seg_hi = 1.0;
+        // Section crossings (first forward crossing of the nose; interpolated within the step) and
+        // the thrusters' surge impulse between them (trapezoid, cut at the crossing fractions).
         bool mouth_now = false;
         bool throat_now = false;
-        Crossing cm;
-        Crossing ct;
-        if (k > 0 && !r.mouth_crossed && find_crossing(station.mouth_x_m, prev_nose, nose, &cm)) {
-            mouth_now = true;
-            r.mouth_crossed = 1;
-            r.mouth_time_s = cm.t_s;
-            r.mouth_x_m = cm.x_m;
-            r.mouth_y_m = cm.y_m;
-            r.mouth_heading_rad = cm.heading_rad;
-            r.mouth_speed_mps = cm.speed_mps;
-            publish_crossing(1, cm);
-            seg_lo = cm.fraction;
-            entered = std::hypot(cm.y_m, cm.z_m) <= mouth_r;
-        }
-        if (k > 0 && entered && !r.throat_crossed && find_crossing(0.0, prev_nose, nose, &ct)) {
-            throat_now = true;
-            r.throat_crossed = 1;
-            r.throat_time_s = ct.t_s;
-            r.throat_x_m = ct.x_m;
-            r.throat_y_m = ct.y_m;
-            r.throat_heading_rad = ct.heading_rad;
-            r.throat_speed_mps = ct.speed_mps;
-            publish_crossing(2, ct);
-            seg_hi = ct.fraction;
+        double seg_lo = 0.0;
+        double seg_hi = 1.0;
+        if (k > 0 && prev.nose_m[0] < 0.0 && truth.nose_m[0] >= mouth_x) {
+            const NoseSample a = nose_sample(prev);
+            const NoseSample b = nose_sample(truth);
+            Crossing c;
+            if (!r.mouth_crossed && find_crossing(mouth_x, a, b, &c)) {
+                mouth_now = true;
+                r.mouth_crossed = 1;
+                r.mouth_time_s = c.t_s;
+                r.mouth_x_m = c.x_m;
+                r.mouth_y_m = c.y_m;
+                r.mouth_heading_rad = c.heading_rad;
+                r.mouth_speed_mps = c.speed_mps;
+                publish_crossing(1, c);
+                seg_lo = c.fraction;
+                entered = std::hypot(c.y_m, c.z_m) <= mouth_r;
+            }
+            if (entered && !r.throat_crossed && find_crossing(0.0, a, b, &c)) {
+                throat_now = true;
+                r.throat_crossed = 1;
+                r.throat_time_s = c.t_s;
+                r.throat_x_m = c.x_m;
+                r.throat_y_m = c.y_m;
+                r.throat_heading_rad = c.heading_rad;
+                r.throat_speed_mps = c.speed_mps;
+                publish_crossing(2, c);
+                seg_hi = c.fraction;
+            }
         }
         if (k > 0 && r.mouth_crossed && (!r.throat_crossed || throat_now)) {
             const double f0 = prev.surge_force_n;
@@ -471,63 +522,60 @@ dock::run_result_t run_one(const RunSpec& spec) {
         }
         if (truth.contact_count > 0) {
             ++contact_steps;
+            peak_contact = std::max(peak_contact, truth.contact_force_n);
         }
-        peak_contact = std::max(peak_contact, truth.contact_force_n);
 
-        // plant-side messages
         if (sensors) {
             const SensorOutputs& out = sensors->step(t, sensor_truth_of(truth));
             if (out.has_usbl) {
-                lc.publish(kChanUsbl, &out.usbl);
+                bus.publish(kChanUsbl, out.usbl);
             }
             if (out.has_dvl) {
-                lc.publish(kChanDvl, &out.dvl);
+                bus.publish(kChanDvl, out.dvl);
             }
             if (out.has_ahrs_depth) {
-                lc.publish(kChanAhrs, &out.ahrs_depth);
+                bus.publish(kChanAhrs, out.ahrs_depth);
             }
         }
         const bool ctl_tick = (k % ctl_every) == 0;
         const bool log_tick = logging && (k % log_every) == 0;
         if ((spec.level == 1 && ctl_tick) || log_tick) {
-            const dock::plant_truth_t tm = truth_message(utime, truth);
-            lc.publish(kChanTruth, &tm);
+            bus.publish(kChanTruth, truth_message(utime, truth));
         }
         if (log_tick) {
-            const dock::thrusters_t th = thrusters_message(utime, truth);
-            lc.publish(kChanThrusters, &th);
+            bus.publish(kChanThrusters, thrusters_message(utime, truth));
         }
-        drain(lc);
+        bus.drain();
 
-        // ---- vehicle side
+        // ---- vehicle side: navigation, guidance, control; the command holds until the next tick
         if (ctl_tick) {
             const bool guid_tick = (k % guid_every) == 0;
             const dock::thruster_cmd_t& cmd = vehicle_side.tick(utime, guid_tick);
             if (logging) {
-                lc.publish(kChanNav, &vehicle_side.estimate());
+                bus.publish(kChanNav, vehicle_side.estimate());
                 if (guid_tick) {
-                    lc.publish(kChanGuidance, &vehicle_side.reference());
+                    bus.publish(kChanGuidance, vehicle_side.reference());
                 }
             }
-            lc.publish(kChanCmd, &cmd);
-            drain(lc);
+            bus.publish(kChanCmd, cmd);
+            bus.drain();
         }
 
         // ---- outcome rules (docs/sil-loop.md)
-        const double nose_r = std::hypot(truth.nose_m[1], truth.nose_m[2]);
-        const double cg_r = std::hypot(truth.pos_m[1], truth.pos_m[2]);
+        bool done = false;
         if (mouth_now && !entered) {
             outcome = Outcome::Missed;  // the nose reached the mouth plane outside the rim
             done = true;
-        } else if (truth.pos_m[0] >= 0.0 && cg_r > mouth_r) {
+        } else if (truth.pos_m[0] >= 0.0 && std::hypot(truth.pos_m[1], truth.pos_m[2]) > mouth_r) {
             outcome = Outcome::Missed;  // the CG passed the station centre beside the station
             done = true;
-        } else if (entered && truth.nose_m[0] < station.mouth_x_m - outcome_rules::kBackOutM) {
+        } else if (entered && truth.nose_m[0] < mouth_x - outcome_rules::kBackOutM) {
             outcome = Outcome::Missed;  // entered, then backed out of the funnel
             done = true;
         }
         if (!done && r.throat_crossed) {
-            const bool inside = truth.nose_m[0] >= 0.0 && nose_r <= throat_r + outcome_rules::kTubeToleranceM;
+            const bool inside = truth.nose_m[0] >= 0.0 &&
+                                std::hypot(truth.nose_m[1], truth.nose_m[2]) <= throat_r + outcome_rules::kTubeToleranceM;
             if (inside && !in_tube) {
                 in_tube = true;
                 in_tube_since = t;
@@ -544,7 +592,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
                 best_nose_x = truth.nose_m[0];
                 progress_time = t;
             }
-            if (truth.contact_count > 0 && t - progress_time >= outcome_rules::kStuckS) {
+            if (truth.contact_count > 0 && t - progress_time >= outcome_rules::kStuckS - 1e-9) {
                 outcome = Outcome::Stuck;
                 done = true;
             }
@@ -553,11 +601,10 @@ dock::run_result_t run_one(const RunSpec& spec) {
             outcome = Outcome::Timeout;
             done = true;
         }
-        prev = truth;
-        prev_nose = nose;
         if (done) {
             break;
         }
+        prev = truth;
     }
 
     const PlantTruth& end = plant.truth();
@@ -575,9 +622,12 @@ dock::run_result_t run_one(const RunSpec& spec) {
                         : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (logging) {
         log->set_time(k * dt_us);
-        lc.publish(kChanResult, &r);
-        drain(lc);
+        bus.publish(kChanResult, r);
+        bus.drain();
         log->finish();
+    }
+    if (!bus.empty()) {
+        throw std::logic_error("memq:// queue not empty at the end of the run");
     }
     return r;
 }

@@ -224,8 +224,8 @@ START_TEST(test_no_windup_when_stuck) {
     sil::LowLevelControl ctl(p);
     TestVehicle v;
     sil::ControlDiagnostics d;
-    for (int k = 0; k < 2000; ++k) {
-        ctl.step(k * 50000, 0.0, 1.0, v.nav(k * 50000), &d);  // v never moves
+    for (int k = 0; k < 1000; ++k) {  // 100 s at the default 10 Hz
+        ctl.step(k * 100000, 0.0, 1.0, v.nav(k * 100000), &d);  // v never moves
     }
     ck_assert_double_le(d.force_demand_n[0], 78.0 + 60.0 + 40.0 + 1e-9);
     ck_assert_double_ge(d.force_demand_n[0], 78.0 + 60.0 + 40.0 - 1e-6);  // at the clamp
@@ -243,9 +243,9 @@ START_TEST(test_no_windup_when_stuck) {
     sil::LowLevelControl ctl2(q);
     TestVehicle still;
     double demand_50s = 0.0;
-    for (int k = 0; k < 2000; ++k) {
-        ctl2.step(k * 50000, 0.0, 1.5, still.nav(k * 50000), &d);
-        if (k == 999) {
+    for (int k = 0; k < 1000; ++k) {  // 100 s at 10 Hz
+        ctl2.step(k * 100000, 0.0, 1.5, still.nav(k * 100000), &d);
+        if (k == 499) {
             demand_50s = d.force_demand_n[0];
         }
     }

@@ -36,16 +36,16 @@ struct ThrusterStaticMap {
 
 /// Every number of the controller (units in the names). Defaults: docs/parameters-vehicle.md.
 struct LowLevelControlParams {
-    double dt_s = 0.05;                     ///< control period (20 Hz) [s]
+    double dt_s = 0.10;                     ///< control period (10 Hz) [s]
 
     // heading -> yaw-rate reference (P, limited)
     double heading_kp_per_s = 0.8;          ///< r_ref = kp * wrap(psi_ref - psi) [1/s]
     double yaw_rate_max_radps = 0.20;       ///< r_max: |r_ref| <= r_max; the touchdown law gets the same value [rad/s]
-    double yaw_rate_ref_slew_radps2 = 0.25; ///< slew limit of r_ref (keeps the rate loop from overshooting r_max) [rad/s^2]
+    double yaw_rate_ref_slew_radps2 = 0.10; ///< slew limit of r_ref (keeps the rate loop from overshooting r_max) [rad/s^2]
 
     // yaw rate -> yaw moment (PI + feed-forward, anti-windup)
     double yaw_rate_kp_nm_s = 40.0;         ///< [N m / (rad/s)]
-    double yaw_rate_ki_nm = 20.0;           ///< [N m / rad]
+    double yaw_rate_ki_nm = 5.0;            ///< [N m / rad]
     double yaw_rate_i_limit_nm = 8.0;       ///< |ki * integral| limit [N m]
 
     // surge velocity over ground -> surge force (PI + feed-forward, anti-windup)
