@@ -171,7 +171,8 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
             /* (24)-(25): chi_s = atan(v_c / u_dock), y_a = -l sin(chi_s)
              *            = -l v_c / sqrt(u_dock^2 + v_c^2)   (sin(atan t) = t / sqrt(1 + t^2)). */
             s.approach_offset_m = -params->slide_length_m * v_c / sqrtf((u_dock * u_dock) + (v_c * v_c));
-            if (-x <= params->slide_length_m) {
+            const float dx_t = x - params->slide_target_x_m;
+            if (((dx_t * dx_t) + (y * y)) <= (params->slide_length_m * params->slide_length_m)) {
                 /* Change point 2: the line from P_cp2 to (x_t, 0), eqs. (29)-(30). */
                 const float x_t = params->slide_target_x_m;
                 const float run = x_t - x;

@@ -8,9 +8,12 @@
  *  - DOCK_MODE_SP_APPROACH: tan(chi_s) = v_c / u_dock (24), y_a = -l sin(chi_s) (25): the path
  *    y = y_a lies on the side the current comes from. ILOS (22)-(23) with y = y_B - y_a, path
  *    angle 0, surge u_dock. y_a follows the current estimate until change point 2.
- *  - Change point 2: the along-track distance d = -x_B reaches slide_length_m (l). The sliding
- *    path is the line from P_cp2 = (x_B, y_B) to the target (slide_target_x_m, 0), the funnel
- *    entrance ("a straight line that leads to the entrance of the DS"):
+ *  - Change point 2: the distance from the target (slide_target_x_m, 0), the funnel entrance,
+ *    falls to slide_length_m (l, survey: "the distance to the DS where the sliding path controller
+ *    will be enabled"). On the approach path that point is (x_t - l cos chi_s, -l sin chi_s), so
+ *    the sliding line has the slope tan(chi_s) = v_c / u_dock: the track over ground of a vehicle
+ *    heading 0 at u_dock through the water. The sliding path is the line from P_cp2 = (x_B, y_B)
+ *    to the target ("a straight line that leads to the entrance of the DS"):
  *      a = (0 - y_cp2) / (x_t - x_cp2), b = 0 - a x_t             (29)-(30)
  *    (if x_t - x_cp2 < DOCK_SLIDING_MIN_LENGTH_M the line is the station axis, a = b = 0).
  *    The hysteresis state is reset (outside) at change point 2; the phase does not go back.
