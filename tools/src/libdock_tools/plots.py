@@ -86,15 +86,16 @@ def method_map_figure(summary, level_index, method_index, path):
     fig = plt.figure(figsize=(10.5, 4.4))
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
     cmap = plt.get_cmap(CMAP)
+    z = np.clip(np.nan_to_num(gb, nan=-1.0), -1.0, 1.0)  # drawn clipped to [-1, 1]; no run: -1
     if gb.shape[0] > 1 and gb.shape[1] > 1:
-        ax3.plot_surface(U, V, np.nan_to_num(gb, nan=-1.0), facecolors=cmap(shown), rstride=1, cstride=1,
+        ax3.plot_surface(U, V, z, facecolors=cmap(shown), rstride=1, cstride=1,
                          linewidth=0.3, edgecolor="0.5", shade=False)
     else:
-        ax3.scatter(U.ravel(), V.ravel(), np.nan_to_num(gb, nan=-1.0).ravel(), c=cmap(shown.ravel()))
+        ax3.scatter(U.ravel(), V.ravel(), z.ravel(), c=cmap(shown.ravel()))
     ax3.set_xlabel(r"$u_c$ [m/s]")
     ax3.set_ylabel(r"$v_c$ [m/s]")
-    ax3.set_zlabel(r"$\bar g$")
-    ax3.set_zlim(min(-1.0, float(np.nanmin(gb)) if np.isfinite(gb).any() else -1.0), 1.0)
+    ax3.set_zlabel(r"$\bar g$ (clipped at -1)")
+    ax3.set_zlim(-1.0, 1.0)
     ax2 = fig.add_subplot(1, 2, 2)
     du = (s.u[1] - s.u[0]) if len(s.u) > 1 else 0.1
     dv = (s.v[1] - s.v[0]) if len(s.v) > 1 else 0.1
