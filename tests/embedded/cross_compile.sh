@@ -77,6 +77,25 @@ fi
 echo "== symbols needed by the Arm libdock.a"
 bash "$here/check_symbols.sh" "${prefix}nm" "$archive" || status=1
 
+echo "== bare-metal link: arm_link_main.c + libdock.a + newlib libm (nosys.specs, --gc-sections)"
+elf="$work/arm_link_check.elf"
+if "${prefix}gcc" -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb -O2 $warnings \
+     -ffunction-sections -fdata-sections -I"$src/libdock/include" "$here/arm_link_main.c" "$archive" -lm \
+     --specs=nosys.specs -Wl,--gc-sections -Wl,-Map="$work/arm_link_check.map" -o "$elf" > "$work/link.log" 2>&1; then
+  "${prefix}size" "$elf" | sed 's|'"$work"'/||; s/^/   /'
+  # Size of the libdock functions and data kept in the image (nm -S of the symbols libdock defines).
+  kept=0
+  ours="$("${prefix}nm" --defined-only "$archive" | awk 'NF == 3 {print $3}' | sort -u)"
+  while read -r _addr size _type name; do
+    if grep -qxF "$name" <<< "$ours"; then kept=$((kept + 16#$size)); fi
+  done < <("${prefix}nm" -S "$elf" | awk 'NF == 4')
+  echo "   (the image includes newlib's startup and libm.) libdock functions + data kept in it: $kept bytes"
+else
+  cat "$work/link.log"
+  echo "FAIL the Arm libdock.a does not link into a bare-metal image"
+  status=1
+fi
+
 echo "== code size (${prefix}size, bytes)"
 "${prefix}size" -t "$archive" | sed 's|'"$work"'/build/||'
 
