@@ -8,6 +8,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "libdock/dock_types.h"
@@ -73,6 +75,198 @@ static inline int core_output_same(const dock_output_t *a, const dock_output_t *
 static inline int core_float_same(float a, float b)
 {
     return memcmp(&a, &b, sizeof(float)) == 0;
+}
+
+
+/* ---- generic checks over one law's init / step (each law's suite supplies wrappers) ---------- */
+#include <check.h>
+
+typedef union {
+    unsigned char bytes[512];
+    double align_d;
+    uint64_t align_u;
+} core_state_buf_t;
+
+typedef struct {
+    const char *name;
+    size_t state_size;
+    const void *params;
+    dock_status_t (*init)(void *state, const void *params);
+    dock_status_t (*step)(void *state, const void *params, const dock_input_t *in,
+                          dock_output_t *out);
+    /** 1 when the two states hold the same values (field by field, padding ignored) */
+    int (*state_same)(const void *a, const void *b);
+} core_law_t;
+
+static inline void core_law_fresh(const core_law_t *law, core_state_buf_t *buf)
+{
+    ck_assert(law->state_size <= sizeof buf->bytes);
+    memset(buf, 0, sizeof *buf);
+    ck_assert_int_eq(law->init(buf->bytes, law->params), DOCK_OK);
+}
+
+/**
+ * Safe-output path: run seq[0..n) on a reference state; run seq[0..at), then `bad` (expected
+ * status `expect`), then seq[at..n) on a second state. The bad step must return `expect`, write
+ * the safe output (held heading of the previous step, surge DOCK_SAFE_SURGE_MPS, mode kept, only
+ * DOCK_FLAG_INPUT_INVALID) and leave the state as it was; every later output and the final state
+ * must equal the reference run's bit for bit.
+ */
+static inline void core_check_bad_step(const core_law_t *law, const dock_input_t *seq, int n,
+                                       int at, const dock_input_t *bad, dock_status_t expect,
+                                       const char *what)
+{
+    core_state_buf_t ref;
+    core_state_buf_t run;
+    core_state_buf_t before;
+    dock_output_t out_ref[16];
+    dock_output_t out;
+    int k;
+    ck_assert(n <= 16 && at >= 1 && at <= n);
+    core_law_fresh(law, &ref);
+    for (k = 0; k < n; ++k) {
+        ck_assert_int_eq(law->step(ref.bytes, law->params, &seq[k], &out_ref[k]), DOCK_OK);
+    }
+    core_law_fresh(law, &run);
+    for (k = 0; k < at; ++k) {
+        ck_assert_int_eq(law->step(run.bytes, law->params, &seq[k], &out), DOCK_OK);
+    }
+    memcpy(&before, &run, sizeof before);
+    memset(&out, 0x5A, sizeof out);
+    ck_assert_msg(law->step(run.bytes, law->params, bad, &out) == expect, "%s %s: status",
+                  law->name, what);
+    ck_assert_msg(law->state_same(before.bytes, run.bytes), "%s %s: state touched", law->name,
+                  what);
+    ck_assert_msg(core_float_same(out.heading_ref_rad, out_ref[at - 1].heading_ref_rad),
+                  "%s %s: safe heading %g, held %g", law->name, what, (double)out.heading_ref_rad,
+                  (double)out_ref[at - 1].heading_ref_rad);
+    ck_assert_msg(out.surge_ref_mps == 0.0f, "%s %s: safe surge", law->name, what);
+    ck_assert_msg(out.mode == out_ref[at - 1].mode, "%s %s: mode", law->name, what);
+    ck_assert_msg(out.flags == DOCK_FLAG_INPUT_INVALID, "%s %s: flags 0x%x", law->name, what,
+                  (unsigned)out.flags);
+    for (k = at; k < n; ++k) {
+        ck_assert_int_eq(law->step(run.bytes, law->params, &seq[k], &out), DOCK_OK);
+        ck_assert_msg(core_output_same(&out, &out_ref[k]), "%s %s: output %d differs", law->name,
+                      what, k);
+    }
+    ck_assert_msg(law->state_same(ref.bytes, run.bytes), "%s %s: final state differs", law->name,
+                  what);
+}
+
+/** NaN, +Inf, -Inf in field `field`, and its out-of-range value, each injected at `at`. */
+static inline void core_check_bad_field(const core_law_t *law, const dock_input_t *seq, int n,
+                                        int at, int field)
+{
+    const float bad[3] = {NAN, INFINITY, -INFINITY};
+    char what[64];
+    int k;
+    for (k = 0; k < 3; ++k) {
+        dock_input_t in = seq[at];
+        *core_input_field(&in, field) = bad[k];
+        (void)snprintf(what, sizeof what, "%s = %g", CORE_INPUT_FIELDS[field].name,
+                       (double)bad[k]);
+        core_check_bad_step(law, seq, n, at, &in, DOCK_E_INPUT_NONFINITE, what);
+    }
+    if (!isnan(CORE_INPUT_FIELDS[field].out_of_range)) {
+        dock_input_t in = seq[at];
+        *core_input_field(&in, field) = CORE_INPUT_FIELDS[field].out_of_range;
+        (void)snprintf(what, sizeof what, "%s out of range", CORE_INPUT_FIELDS[field].name);
+        core_check_bad_step(law, seq, n, at, &in, DOCK_E_INPUT_RANGE, what);
+    }
+}
+
+/** Bad input before any valid step: safe heading = measured heading, mode UNINIT. */
+static inline void core_check_bad_first_step(const core_law_t *law)
+{
+    core_state_buf_t st;
+    core_state_buf_t before;
+    dock_input_t in = core_input(-50.0f, 3.0f, 0.4f, 0.0f, 0.0f, 1.0f);
+    dock_output_t out;
+    in.y_m = NAN;
+    core_law_fresh(law, &st);
+    memcpy(&before, &st, sizeof before);
+    ck_assert_int_eq(law->step(st.bytes, law->params, &in, &out), DOCK_E_INPUT_NONFINITE);
+    ck_assert_float_eq(out.heading_ref_rad, 0.4f);
+    ck_assert_float_eq(out.surge_ref_mps, 0.0f);
+    ck_assert_int_eq(out.mode, DOCK_MODE_UNINIT);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert(law->state_same(before.bytes, st.bytes));
+    /* heading itself not finite either: 0 */
+    in.heading_rad = NAN;
+    ck_assert_int_eq(law->step(st.bytes, law->params, &in, &out), DOCK_E_INPUT_NONFINITE);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+}
+
+/** A state never initialised (zeroes, or 0xA5 garbage): DOCK_E_STATE with the safe output. */
+static inline void core_check_uninitialised(const core_law_t *law)
+{
+    const unsigned char fill[2] = {0x00u, 0xA5u};
+    int k;
+    for (k = 0; k < 2; ++k) {
+        core_state_buf_t st;
+        dock_input_t in = core_input(-50.0f, 3.0f, 0.4f, 0.0f, 0.0f, 1.0f);
+        dock_output_t out;
+        memset(&st, fill[k], sizeof st);
+        ck_assert_int_eq(law->step(st.bytes, law->params, &in, &out), DOCK_E_STATE);
+        ck_assert_float_eq(out.heading_ref_rad, 0.4f);
+        ck_assert_float_eq(out.surge_ref_mps, 0.0f);
+        ck_assert_int_eq(out.mode, DOCK_MODE_UNINIT);
+        ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    }
+}
+
+/** NULL arguments of step: DOCK_E_NULL, safe output written whenever output is not NULL. */
+static inline void core_check_step_nulls(const core_law_t *law)
+{
+    core_state_buf_t st;
+    core_state_buf_t before;
+    dock_input_t in = core_input(-50.0f, 3.0f, 0.4f, 0.0f, 0.0f, 1.0f);
+    dock_output_t out;
+    core_law_fresh(law, &st);
+    memcpy(&before, &st, sizeof before);
+    ck_assert_int_eq(law->step(NULL, law->params, &in, &out), DOCK_E_NULL);
+    ck_assert_float_eq(out.heading_ref_rad, 0.4f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_int_eq(law->step(st.bytes, NULL, &in, &out), DOCK_E_NULL);
+    ck_assert_float_eq(out.surge_ref_mps, 0.0f);
+    ck_assert_int_eq(law->step(st.bytes, law->params, NULL, &out), DOCK_E_NULL);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    ck_assert_int_eq(law->step(st.bytes, law->params, &in, NULL), DOCK_E_NULL);
+    ck_assert(law->state_same(before.bytes, st.bytes));
+    ck_assert_int_eq(law->init(NULL, law->params), DOCK_E_NULL);
+    ck_assert_int_eq(law->init(st.bytes, NULL), DOCK_E_NULL);
+}
+
+/** Extreme but valid inputs: every step OK, output finite and wrapped, surge = u_dock. */
+static inline void core_check_extremes(const core_law_t *law)
+{
+    const float xs[5] = {-1.0e5f, -300.0f, -0.7f, 0.0f, 1.0e5f};
+    const float ys[5] = {-1.0e5f, -10.0f, 0.0f, 1.0e-30f, 1.0e5f};
+    const float cs[5] = {-50.0f, -0.4f, 0.0f, 0.3f, 50.0f};
+    const float us[3] = {1.0e-6f, 0.3f, 50.0f};
+    const float hs[4] = {0.0f, 3.14159274f, -1.0e30f, 2.5f};
+    core_state_buf_t st;
+    int a, b, c, d, e;
+    core_law_fresh(law, &st);
+    for (a = 0; a < 5; ++a) {
+        for (b = 0; b < 5; ++b) {
+            for (c = 0; c < 5; ++c) {
+                for (d = 0; d < 3; ++d) {
+                    for (e = 0; e < 4; ++e) {
+                        dock_input_t in = core_input(xs[a], ys[b], hs[e], cs[c], cs[4 - c], us[d]);
+                        dock_output_t out;
+                        in.vel_x_mps = 0.0f;
+                        in.vel_y_mps = 0.0f;
+                        ck_assert_int_eq(law->step(st.bytes, law->params, &in, &out), DOCK_OK);
+                        ck_assert_msg(core_output_ok(&out), "%s: x %g y %g c %g u %g h %g -> %g",
+                                      law->name, (double)xs[a], (double)ys[b], (double)cs[c],
+                                      (double)us[d], (double)hs[e], (double)out.heading_ref_rad);
+                        ck_assert(out.surge_ref_mps == us[d]);
+                    }
+                }
+            }
+        }
+    }
 }
 
 #endif /* LIBDOCK_TESTS_CORE_TEST_UTIL_H */

@@ -1,0 +1,399 @@
+/* Check suite of the cross-track law (survey III-C, eq. 8, PID with anti-windup). */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core_test_util.h"
+#include "libdock/cross_track.h"
+
+#define SIXTY_DEG_F 1.0471976f
+
+static dock_cross_track_params_t g_params;
+
+static dock_status_t w_init(void *s, const void *p)
+{
+    return dock_cross_track_init((dock_cross_track_state_t *)s,
+                                 (const dock_cross_track_params_t *)p);
+}
+static dock_status_t w_step(void *s, const void *p, const dock_input_t *in, dock_output_t *out)
+{
+    return dock_cross_track_step((dock_cross_track_state_t *)s,
+                                 (const dock_cross_track_params_t *)p, in, out);
+}
+static int w_same(const void *a, const void *b)
+{
+    const dock_cross_track_state_t *x = (const dock_cross_track_state_t *)a;
+    const dock_cross_track_state_t *y = (const dock_cross_track_state_t *)b;
+    return (x->init_marker == y->init_marker) && (x->mode == y->mode) &&
+           core_float_same(x->pid.integral, y->pid.integral) &&
+           core_float_same(x->pid.prev_error, y->pid.prev_error) &&
+           (x->pid.has_prev == y->pid.has_prev) &&
+           core_float_same(x->last_heading_ref_rad, y->last_heading_ref_rad) &&
+           (x->has_output == y->has_output);
+}
+static core_law_t law(void)
+{
+    core_law_t l;
+    (void)dock_cross_track_default_params(&g_params);
+    l.name = "cross_track";
+    l.state_size = sizeof(dock_cross_track_state_t);
+    l.params = &g_params;
+    l.init = w_init;
+    l.step = w_step;
+    l.state_same = w_same;
+    return l;
+}
+
+static dock_cross_track_params_t xt_params(float kp, float ki, float kd, float ilim, float hlim)
+{
+    dock_cross_track_params_t p;
+    p.dt_s = 0.1f;
+    p.kp_rad_per_m = kp;
+    p.ki_rad_per_m_s = ki;
+    p.kd_rad_s_per_m = kd;
+    p.integral_limit_rad = ilim;
+    p.heading_limit_rad = hlim;
+    return p;
+}
+
+/* ---- params ---------------------------------------------------------------------------------- */
+
+START_TEST(defaults)
+{
+    dock_cross_track_params_t p;
+    memset(&p, 0, sizeof p);
+    ck_assert_int_eq(dock_cross_track_default_params(&p), DOCK_OK);
+    ck_assert_float_eq(p.dt_s, 0.1f);
+    ck_assert_float_eq(p.kp_rad_per_m, 0.18f);
+    ck_assert_float_eq(p.ki_rad_per_m_s, 0.004f);
+    ck_assert_float_eq(p.kd_rad_s_per_m, 0.3f);
+    ck_assert_float_eq(p.integral_limit_rad, 1.0f);
+    ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_int_eq(dock_cross_track_validate(&p), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_default_params(NULL), DOCK_E_NULL);
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    dock_cross_track_params_t p;
+    dock_status_t expect;
+} validate_case_t;
+
+static const validate_case_t VALIDATE_CASES[] = {
+    {"defaults", {0.1f, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_OK},
+    {"P only, limit 90 deg", {0.1f, 0.18f, 0.0f, 0.0f, 0.0f, 1.5707963f}, DOCK_OK},
+    {"dt NaN", {NAN, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
+    {"kp NaN", {0.1f, NAN, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
+    {"ki Inf", {0.1f, 0.18f, INFINITY, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
+    {"kd NaN", {0.1f, 0.18f, 0.004f, NAN, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
+    {"integral limit NaN", {0.1f, 0.18f, 0.004f, 0.3f, NAN, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
+    {"heading limit Inf", {0.1f, 0.18f, 0.004f, 0.3f, 1.0f, INFINITY}, DOCK_E_PARAM_NONFINITE},
+    {"dt zero", {0.0f, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_RANGE},
+    {"dt above 10 s", {10.5f, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_RANGE},
+    {"kp negative", {0.1f, -0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_RANGE},
+    {"ki negative", {0.1f, 0.18f, -0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_RANGE},
+    {"kd negative", {0.1f, 0.18f, 0.004f, -0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_RANGE},
+    {"integral limit negative", {0.1f, 0.18f, 0.004f, 0.3f, -1.0f, SIXTY_DEG_F},
+     DOCK_E_PARAM_RANGE},
+    {"heading limit zero", {0.1f, 0.18f, 0.004f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"heading limit above 90 deg", {0.1f, 0.18f, 0.004f, 0.3f, 1.0f, 1.6f}, DOCK_E_PARAM_RANGE},
+};
+
+START_TEST(validate_table)
+{
+    const validate_case_t *c = &VALIDATE_CASES[_i];
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    ck_assert_msg(dock_cross_track_validate(&c->p) == c->expect, "%s", c->what);
+    memset(&s, 0, sizeof s);
+    ck_assert_msg(dock_cross_track_init(&s, &c->p) == c->expect, "%s: init", c->what);
+    if (c->expect != DOCK_OK) {
+        dock_cross_track_params_t good;
+        ck_assert_int_eq(dock_cross_track_step(&s, &c->p, &in, &out), DOCK_E_STATE);
+        (void)dock_cross_track_default_params(&good);
+        ck_assert_int_eq(dock_cross_track_init(&s, &good), DOCK_OK);
+        ck_assert_msg(dock_cross_track_step(&s, &c->p, &in, &out) == c->expect, "%s: step",
+                      c->what);
+        ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+        ck_assert_uint_eq(s.pid.has_prev, 0u);
+    }
+}
+END_TEST
+
+START_TEST(validate_null)
+{
+    ck_assert_int_eq(dock_cross_track_validate(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_cross_track_reset(NULL), DOCK_E_NULL);
+}
+END_TEST
+
+START_TEST(init_marker)
+{
+    const core_law_t l = law();
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    core_check_uninitialised(&l);
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_uint_eq(s.init_marker, DOCK_CROSS_TRACK_INIT_MARKER);
+    s.mode = (int32_t)DOCK_MODE_PURSUIT; /* not a cross-track mode */
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_E_STATE);
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    s.pid.integral = NAN; /* corrupt integrator */
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_E_STATE);
+    ck_assert(core_output_ok(&out));
+}
+END_TEST
+
+START_TEST(reset_zeroes_pid)
+{
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    (void)law();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert(s.pid.integral > 0.0f);
+    ck_assert_int_eq(dock_cross_track_reset(&s), DOCK_OK);
+    ck_assert_float_eq(s.pid.integral, 0.0f);
+    ck_assert_uint_eq(s.pid.has_prev, 0u);
+    ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+    ck_assert_uint_eq(s.has_output, 0u);
+}
+END_TEST
+
+/* ---- eq. 8 + PID by hand (defaults, dt = 0.1 s; tolerance 1e-6 rad) -------------------------- */
+
+START_TEST(three_steps_by_hand)
+{
+    /* Step 1, y = 1: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 = 0.0004; D = 0 (first)
+     *   u = 0.1804 -> psi_d = -0.1804 (e > 0 turns back: psi_d < 0).
+     * Step 2, y = 1.5: P = 0.27; D = 0.3*(1.5 - 1)/0.1 = 1.5; I would be 0.25 (0.001):
+     *   u = 1.771 > 60 deg with e > 0: conditional integration keeps I = 0.1,
+     *   u = 0.27 + 0.0004 + 1.5 = 1.7704 -> clamped to 1.0471976 -> psi_d = -1.0471976.
+     * Step 3, y = 1.5: P = 0.27, D = 0, I = 0.1 + 0.15 = 0.25 -> 0.001: u = 0.271. */
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-200.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    (void)law();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.1804f, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+    ck_assert_int_eq(out.mode, DOCK_MODE_CROSS_TRACK);
+    ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+    in.y_m = 1.5f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
+    ck_assert_float_eq_tol(s.pid.integral, 0.1f, 1e-7f);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.271f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+}
+END_TEST
+
+START_TEST(sign_convention)
+{
+    /* y = -2: u = 0.18*(-2) + 0.004*(-0.2) = -0.3608 -> psi_d = +0.3608 (turn to starboard) */
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-200.0f, -2.0f, 0.0f, 0.0f, 0.0f, 0.3f);
+    (void)law();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, 0.3608f, 1e-6f);
+    ck_assert_float_eq(out.surge_ref_mps, 0.3f);
+}
+END_TEST
+
+/* ---- anti-windup and limits ------------------------------------------------------------------ */
+
+START_TEST(no_windup_while_saturated)
+{
+    /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5:
+     * step A: P = 0.09, D = 0.3*(0.5 - 100)/0.1 = -298.5 -> saturated the other way; e > 0 and
+     *   u < 0 so it integrates: I = 0.05; psi_d = +1.0471976.
+     * step B: P = 0.09, I = 0.1 -> 0.0004, D = 0: u = 0.0904 -> psi_d = -0.0904.
+     * (A wound-up integrator, 100 * 10 = 1000 m s -> 4 rad, clamped to 1 rad, would give -60 deg.) */
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-250.0f, 100.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    int k;
+    (void)law();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    for (k = 0; k < 100; ++k) {
+        ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+        ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+        ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, DOCK_FLAG_OUTPUT_SATURATED);
+    }
+    ck_assert_float_eq(s.pid.integral, 0.0f);
+    in.y_m = 0.5f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_float_eq_tol(s.pid.integral, 0.05f, 1e-6f);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.0904f, 1e-6f);
+}
+END_TEST
+
+START_TEST(integral_limit)
+{
+    /* I only, ki = 1, |ki I| <= 0.05: y = 1, dt = 0.1 -> I = 0.1 -> clamped to 0.05: psi_d = -0.05 */
+    const dock_cross_track_params_t p = xt_params(0.0f, 1.0f, 0.0f, 0.05f, 1.0f);
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-200.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    int k;
+    ck_assert_int_eq(dock_cross_track_init(&s, &p), DOCK_OK);
+    for (k = 0; k < 5; ++k) {
+        ck_assert_int_eq(dock_cross_track_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert_float_eq_tol(out.heading_ref_rad, -0.05f, 1e-6f);
+        ck_assert_uint_eq(out.flags & DOCK_FLAG_INTEGRATOR_LIMITED, DOCK_FLAG_INTEGRATOR_LIMITED);
+    }
+}
+END_TEST
+
+typedef struct {
+    float y;
+    float expect;
+    uint32_t sat;
+} limit_case_t;
+
+/* P only kp = 0.5, limit 0.4 rad: both sides of the heading limit (tolerance 1e-6). */
+static const limit_case_t LIMIT_CASES[] = {
+    {0.7f, -0.35f, 0u},
+    {0.8f, -0.4f, 0u}, /* exactly at the limit: not clamped */
+    {0.9f, -0.4f, DOCK_FLAG_OUTPUT_SATURATED},
+    {-0.7f, 0.35f, 0u},
+    {-5.0f, 0.4f, DOCK_FLAG_OUTPUT_SATURATED},
+};
+
+START_TEST(heading_limit)
+{
+    const limit_case_t *c = &LIMIT_CASES[_i];
+    const dock_cross_track_params_t p = xt_params(0.5f, 0.0f, 0.0f, 0.0f, 0.4f);
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-200.0f, c->y, 0.0f, 0.0f, 0.0f, 1.0f);
+    ck_assert_int_eq(dock_cross_track_init(&s, &p), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, c->expect, 1e-6f);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, c->sat);
+}
+END_TEST
+
+START_TEST(past_station)
+{
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-0.001f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    (void)law();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_PAST_STATION, 0u);
+    in.x_m = 0.0f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_PAST_STATION);
+}
+END_TEST
+
+/* ---- safe output ----------------------------------------------------------------------------- */
+
+static void sequence(dock_input_t seq[5])
+{
+    seq[0] = core_input(-100.0f, 3.0f, 0.1f, 0.1f, 0.2f, 1.0f);
+    seq[1] = core_input(-99.0f, 2.5f, -0.2f, 0.1f, 0.2f, 1.0f);
+    seq[2] = core_input(-98.0f, 0.4f, -0.3f, 0.1f, 0.2f, 1.0f);
+    seq[3] = core_input(-97.0f, -0.2f, -0.1f, 0.1f, 0.2f, 1.0f);
+    seq[4] = core_input(0.5f, 0.2f, 0.0f, 0.1f, 0.2f, 1.0f);
+}
+
+START_TEST(bad_field)
+{
+    const core_law_t l = law();
+    dock_input_t seq[5];
+    sequence(seq);
+    core_check_bad_field(&l, seq, 5, 1, _i); /* before the derivative has a previous error */
+    core_check_bad_field(&l, seq, 5, 3, _i);
+}
+END_TEST
+
+START_TEST(bad_first_step)
+{
+    const core_law_t l = law();
+    core_check_bad_first_step(&l);
+}
+END_TEST
+
+START_TEST(nulls)
+{
+    const core_law_t l = law();
+    core_check_step_nulls(&l);
+}
+END_TEST
+
+START_TEST(extremes)
+{
+    const core_law_t l = law();
+    core_check_extremes(&l);
+}
+END_TEST
+
+static Suite *cross_track_suite(void)
+{
+    Suite *s = suite_create("cross_track");
+    TCase *tc;
+
+    tc = tcase_create("params");
+    tcase_add_test(tc, defaults);
+    tcase_add_loop_test(tc, validate_table, 0,
+                        (int)(sizeof(VALIDATE_CASES) / sizeof(VALIDATE_CASES[0])));
+    tcase_add_test(tc, validate_null);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("init_marker");
+    tcase_add_test(tc, init_marker);
+    tcase_add_test(tc, reset_zeroes_pid);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("heading_eq_8");
+    tcase_add_test(tc, three_steps_by_hand);
+    tcase_add_test(tc, sign_convention);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("anti_windup");
+    tcase_add_test(tc, no_windup_while_saturated);
+    tcase_add_test(tc, integral_limit);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("heading_limit");
+    tcase_add_loop_test(tc, heading_limit, 0,
+                        (int)(sizeof(LIMIT_CASES) / sizeof(LIMIT_CASES[0])));
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("flags");
+    tcase_add_test(tc, past_station);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("safe_output");
+    tcase_add_loop_test(tc, bad_field, 0, CORE_N_INPUT_FIELDS);
+    tcase_add_test(tc, bad_first_step);
+    tcase_add_test(tc, nulls);
+    tcase_add_test(tc, extremes);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(cross_track_suite());
+    int failed;
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return (failed == 0) ? EXIT_SUCCESS : EXIT_FAILURE;
+}

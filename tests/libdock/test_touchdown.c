@@ -1,0 +1,461 @@
+/* Check suite of the touchdown alignment law (survey III-E, eqs. 9-12). */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core_test_util.h"
+#include "libdock/touchdown.h"
+
+#define SIXTY_DEG_F 1.0471976f
+
+static dock_touchdown_params_t g_params;
+
+static dock_status_t w_init(void *s, const void *p)
+{
+    return dock_touchdown_init((dock_touchdown_state_t *)s, (const dock_touchdown_params_t *)p);
+}
+static dock_status_t w_step(void *s, const void *p, const dock_input_t *in, dock_output_t *out)
+{
+    return dock_touchdown_step((dock_touchdown_state_t *)s, (const dock_touchdown_params_t *)p, in,
+                               out);
+}
+static int w_same(const void *a, const void *b)
+{
+    const dock_touchdown_state_t *x = (const dock_touchdown_state_t *)a;
+    const dock_touchdown_state_t *y = (const dock_touchdown_state_t *)b;
+    return (x->init_marker == y->init_marker) && (x->mode == y->mode) &&
+           core_float_same(x->pid.integral, y->pid.integral) &&
+           core_float_same(x->pid.prev_error, y->pid.prev_error) &&
+           (x->pid.has_prev == y->pid.has_prev) && core_float_same(x->beta_rad, y->beta_rad) &&
+           core_float_same(x->d_f_m, y->d_f_m) &&
+           core_float_same(x->last_heading_ref_rad, y->last_heading_ref_rad) &&
+           (x->has_output == y->has_output);
+}
+static core_law_t law(void)
+{
+    core_law_t l;
+    (void)dock_touchdown_default_params(&g_params);
+    l.name = "touchdown";
+    l.state_size = sizeof(dock_touchdown_state_t);
+    l.params = &g_params;
+    l.init = w_init;
+    l.step = w_step;
+    l.state_same = w_same;
+    return l;
+}
+
+/* P-only cross-track (kp = 0.18 rad/m) so that beta is easy to derive by hand. */
+static dock_touchdown_params_t p_only(float r_max, float k)
+{
+    dock_touchdown_params_t p;
+    (void)dock_touchdown_default_params(&p);
+    p.ki_rad_per_m_s = 0.0f;
+    p.kd_rad_s_per_m = 0.0f;
+    p.yaw_rate_max_radps = r_max;
+    p.margin_k = k;
+    return p;
+}
+
+/* ---- params ---------------------------------------------------------------------------------- */
+
+START_TEST(defaults)
+{
+    dock_touchdown_params_t p;
+    memset(&p, 0, sizeof p);
+    ck_assert_int_eq(dock_touchdown_default_params(&p), DOCK_OK);
+    ck_assert_float_eq(p.dt_s, 0.1f);
+    ck_assert_float_eq(p.kp_rad_per_m, 0.18f);
+    ck_assert_float_eq(p.ki_rad_per_m_s, 0.004f);
+    ck_assert_float_eq(p.kd_rad_s_per_m, 0.3f);
+    ck_assert_float_eq(p.integral_limit_rad, 1.0f);
+    ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_float_eq(p.yaw_rate_max_radps, 0.3f);
+    ck_assert_float_eq(p.margin_k, 1.5f);
+    ck_assert_int_eq(dock_touchdown_validate(&p), DOCK_OK);
+    ck_assert_int_eq(dock_touchdown_default_params(NULL), DOCK_E_NULL);
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    size_t field; /* offset of the float changed from the defaults */
+    float value;
+    dock_status_t expect;
+} validate_case_t;
+
+#define TDF(f) offsetof(dock_touchdown_params_t, f)
+static const validate_case_t VALIDATE_CASES[] = {
+    {"k = 1 (no margin) is allowed", TDF(margin_k), 1.0f, DOCK_OK},
+    {"heading limit 90 deg", TDF(heading_limit_rad), 1.5707963f, DOCK_OK},
+    {"r_max at its minimum", TDF(yaw_rate_max_radps), DOCK_TOUCHDOWN_MIN_YAW_RATE_MAX_RADPS, DOCK_OK},
+    {"dt NaN", TDF(dt_s), NAN, DOCK_E_PARAM_NONFINITE},
+    {"kp NaN", TDF(kp_rad_per_m), NAN, DOCK_E_PARAM_NONFINITE},
+    {"ki Inf", TDF(ki_rad_per_m_s), INFINITY, DOCK_E_PARAM_NONFINITE},
+    {"kd NaN", TDF(kd_rad_s_per_m), NAN, DOCK_E_PARAM_NONFINITE},
+    {"integral limit NaN", TDF(integral_limit_rad), NAN, DOCK_E_PARAM_NONFINITE},
+    {"heading limit NaN", TDF(heading_limit_rad), NAN, DOCK_E_PARAM_NONFINITE},
+    {"r_max NaN", TDF(yaw_rate_max_radps), NAN, DOCK_E_PARAM_NONFINITE},
+    {"k Inf", TDF(margin_k), INFINITY, DOCK_E_PARAM_NONFINITE},
+    {"dt zero", TDF(dt_s), 0.0f, DOCK_E_PARAM_RANGE},
+    {"dt above 10 s", TDF(dt_s), 12.0f, DOCK_E_PARAM_RANGE},
+    {"kp negative", TDF(kp_rad_per_m), -0.1f, DOCK_E_PARAM_RANGE},
+    {"ki negative", TDF(ki_rad_per_m_s), -0.1f, DOCK_E_PARAM_RANGE},
+    {"kd negative", TDF(kd_rad_s_per_m), -0.1f, DOCK_E_PARAM_RANGE},
+    {"integral limit negative", TDF(integral_limit_rad), -0.1f, DOCK_E_PARAM_RANGE},
+    {"heading limit zero", TDF(heading_limit_rad), 0.0f, DOCK_E_PARAM_RANGE},
+    {"heading limit above 90 deg", TDF(heading_limit_rad), 1.6f, DOCK_E_PARAM_RANGE},
+    {"r_max zero", TDF(yaw_rate_max_radps), 0.0f, DOCK_E_PARAM_RANGE},
+    {"r_max negative", TDF(yaw_rate_max_radps), -0.3f, DOCK_E_PARAM_RANGE},
+    {"r_max below minimum", TDF(yaw_rate_max_radps), 1.0e-4f, DOCK_E_PARAM_RANGE},
+    {"r_max above 10 rad/s", TDF(yaw_rate_max_radps), 11.0f, DOCK_E_PARAM_RANGE},
+    {"k below 1", TDF(margin_k), 0.9f, DOCK_E_PARAM_RANGE},
+    {"k negative", TDF(margin_k), -1.5f, DOCK_E_PARAM_RANGE},
+    {"k above 100", TDF(margin_k), 101.0f, DOCK_E_PARAM_RANGE},
+};
+
+START_TEST(validate_table)
+{
+    const validate_case_t *c = &VALIDATE_CASES[_i];
+    dock_touchdown_params_t p;
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    (void)dock_touchdown_default_params(&p);
+    *(float *)(void *)((char *)&p + c->field) = c->value;
+    ck_assert_msg(dock_touchdown_validate(&p) == c->expect, "%s", c->what);
+    memset(&s, 0, sizeof s);
+    ck_assert_msg(dock_touchdown_init(&s, &p) == c->expect, "%s: init", c->what);
+    if (c->expect != DOCK_OK) {
+        dock_touchdown_params_t good;
+        ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_E_STATE);
+        (void)dock_touchdown_default_params(&good);
+        ck_assert_int_eq(dock_touchdown_init(&s, &good), DOCK_OK);
+        ck_assert_msg(dock_touchdown_step(&s, &p, &in, &out) == c->expect, "%s: step", c->what);
+        ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+        ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+    }
+}
+END_TEST
+
+START_TEST(validate_null)
+{
+    ck_assert_int_eq(dock_touchdown_validate(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_touchdown_reset(NULL), DOCK_E_NULL);
+}
+END_TEST
+
+START_TEST(init_marker)
+{
+    const core_law_t l = law();
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    core_check_uninitialised(&l);
+    ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
+    ck_assert_uint_eq(s.init_marker, DOCK_TOUCHDOWN_INIT_MARKER);
+    ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+    s.mode = (int32_t)DOCK_MODE_SS_FINAL; /* another law's mode */
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_E_STATE);
+    ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
+    s.d_f_m = -1.0f; /* corrupt frozen distance */
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_E_STATE);
+    ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
+    s.beta_rad = INFINITY;
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_E_STATE);
+    ck_assert(core_output_ok(&out));
+}
+END_TEST
+
+/* ---- the two phases by hand ------------------------------------------------------------------ */
+
+/* kp = 0.18, y = 1: beta = -0.18 rad. u_dock = 1, r_max = 0.3, k = 1.5:
+ * d_f = 1.5 * |(-0.18) * pi * 1 / (2 * 0.3)| = 1.5 * 0.9424778 = 1.4137167 m. */
+START_TEST(phase_sequence_by_hand)
+{
+    const dock_touchdown_params_t p = p_only(0.3f, 1.5f);
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-100.0f, 1.0f, 0.0f, 0.0f, 0.2f, 1.0f);
+    float pid_prev;
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+
+    /* far out: cross-track, psi_d = beta */
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.18f, 1e-6f);
+    ck_assert_float_eq_tol(s.d_f_m, 1.4137167f, 1e-5f);
+    ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+
+    /* d = 1.5 > d_f: still cross-track, no mode change */
+    in.x_m = -1.5f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    ck_assert_uint_eq(out.flags, 0u);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.18f, 1e-6f);
+
+    /* d = 1.4 <= d_f: switch. s = 1.4 / 1.4137167 = 0.9902974; cos(pi s) = -0.9995354;
+     * psi_d = -(-0.09)(-0.9995354) + (-0.09) = -0.1799582 (about beta: continuous) */
+    in.x_m = -1.4f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_FINAL_ALIGN);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.1799582f, 1e-5f);
+    pid_prev = s.pid.prev_error;
+
+    /* d = d_f / 2 = 0.7068583: cos(pi/2) = 0 -> psi_d = beta/2 = -0.09. y jumps to 5 m, which
+     * would give beta = -0.9 in cross-track: beta is frozen and the PID not stepped. */
+    in.x_m = -0.70685835f;
+    in.y_m = 5.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_FINAL_ALIGN);
+    ck_assert_uint_eq(out.flags, 0u);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.09f, 1e-5f);
+    ck_assert_float_eq(s.pid.prev_error, pid_prev);
+    ck_assert_float_eq_tol(s.beta_rad, -0.18f, 1e-6f);
+    ck_assert_float_eq_tol(s.d_f_m, 1.4137167f, 1e-5f);
+
+    /* d = 0: psi_d = -(beta/2) cos 0 + beta/2 = 0, past the station */
+    in.x_m = 0.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, 0.0f, 1e-7f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_PAST_STATION);
+
+    /* d < 0: s clamped to 0: still 0 */
+    in.x_m = 1.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, 0.0f, 1e-7f);
+
+    /* latched: pushed back to d = 5 > d_f, the law stays in final alignment and holds the frozen
+     * beta (s clamped to 1: -(beta/2) cos(pi) + beta/2 = beta) */
+    in.x_m = -5.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_FINAL_ALIGN);
+    ck_assert_uint_eq(out.flags, 0u);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.18f, 1e-6f);
+
+    /* reset returns to the cross-track phase on the next step */
+    ck_assert_int_eq(dock_touchdown_reset(&s), DOCK_OK);
+    ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+    in.x_m = -100.0f;
+    in.y_m = 1.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    float u_dock, r_max, k, x;
+    int32_t mode;
+} df_case_t;
+
+/* d_f with other numbers: y = 1 -> beta = -0.18; u_dock = 0.3, r_max = 0.15, k = 2:
+ * d_f = 2 * 0.18 * pi * 0.3 / (2 * 0.15) = 2 * 0.5654867 = 1.1309734 m. Both sides of it. */
+static const df_case_t DF_CASES[] = {
+    {"d = 1.14 > d_f", 0.3f, 0.15f, 2.0f, -1.14f, DOCK_MODE_TD_CROSS_TRACK},
+    {"d = 1.12 < d_f", 0.3f, 0.15f, 2.0f, -1.12f, DOCK_MODE_TD_FINAL_ALIGN},
+    /* k = 1, u_dock = 1, r_max = 0.3: d_f = 0.9424778 */
+    {"k = 1: d = 0.95 > d_f", 1.0f, 0.3f, 1.0f, -0.95f, DOCK_MODE_TD_CROSS_TRACK},
+    {"k = 1: d = 0.94 < d_f", 1.0f, 0.3f, 1.0f, -0.94f, DOCK_MODE_TD_FINAL_ALIGN},
+    /* behind the station at the first step: d < 0 <= d_f: straight to final alignment */
+    {"first step past the station", 1.0f, 0.3f, 1.5f, 0.3f, DOCK_MODE_TD_FINAL_ALIGN},
+};
+
+START_TEST(switch_distance)
+{
+    const df_case_t *c = &DF_CASES[_i];
+    const dock_touchdown_params_t p = p_only(c->r_max, c->k);
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(c->x, 1.0f, 0.0f, 0.0f, 0.0f, c->u_dock);
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_msg(out.mode == c->mode, "%s: mode %d (d_f %g)", c->what, (int)out.mode,
+                  (double)s.d_f_m);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_MODE_CHANGED, DOCK_FLAG_MODE_CHANGED);
+    ck_assert(core_output_ok(&out));
+}
+END_TEST
+
+START_TEST(zero_crab_angle)
+{
+    /* on the centre line, beta = 0 -> d_f = 0: cross-track until d <= 0, then psi_d = 0 (d_f
+     * below DOCK_TOUCHDOWN_MIN_DF_M: nothing to align, no division by zero) */
+    const dock_touchdown_params_t p = p_only(0.3f, 1.5f);
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-0.0005f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    in.x_m = 0.0f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_FINAL_ALIGN);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED | DOCK_FLAG_PAST_STATION);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    ck_assert_float_eq(s.d_f_m, 0.0f);
+}
+END_TEST
+
+START_TEST(cosine_profile)
+{
+    /* Over the final alignment psi_d runs monotonically from beta to 0 and matches eq. 10 at
+     * quarter points: s = 0.75: -(b/2)cos(3pi/4) + b/2 = b (1 + 0.7071068)/2 = 0.8535534 b;
+     * s = 0.25: b (1 - 0.7071068)/2 = 0.1464466 b (b = -0.18, tolerance 1e-5 rad). */
+    const dock_touchdown_params_t p = p_only(0.3f, 1.5f);
+    const float d_f = 1.4137167f;
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-1.4f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    float prev = -1.0f;
+    int k;
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_FINAL_ALIGN);
+    in.x_m = -0.75f * d_f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.18f * 0.8535534f, 1e-5f);
+    in.x_m = -0.25f * d_f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.18f * 0.1464466f, 1e-5f);
+    for (k = 140; k >= 0; --k) {
+        in.x_m = -0.01f * (float)k;
+        ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert(out.heading_ref_rad >= prev - 1e-7f);
+        ck_assert(out.heading_ref_rad <= 0.0f);
+        prev = out.heading_ref_rad;
+    }
+}
+END_TEST
+
+START_TEST(pid_anti_windup_in_cross_track)
+{
+    /* defaults: 100 steps at y = 50 m saturate beta at -60 deg without integrating */
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    const dock_input_t in = core_input(-250.0f, 50.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    int k;
+    (void)law();
+    ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
+    for (k = 0; k < 100; ++k) {
+        ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_OK);
+        ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+    }
+    ck_assert_uint_eq(out.flags & (DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED),
+                      DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
+    ck_assert_float_eq(s.pid.integral, 0.0f);
+}
+END_TEST
+
+/* ---- safe output ----------------------------------------------------------------------------- */
+
+/* Crosses the switch at seq[3] (beta about -0.05 rad with the default PID, d_f about 0.4 m). */
+static void sequence(dock_input_t seq[6])
+{
+    seq[0] = core_input(-100.0f, 0.3f, 0.1f, 0.0f, 0.2f, 1.0f);
+    seq[1] = core_input(-99.0f, 0.25f, -0.2f, 0.0f, 0.2f, 1.0f);
+    seq[2] = core_input(-3.0f, 0.28f, -0.3f, 0.0f, 0.2f, 1.0f);
+    seq[3] = core_input(-0.1f, 0.3f, -0.1f, 0.0f, 0.2f, 1.0f);
+    seq[4] = core_input(-0.05f, 0.3f, 0.0f, 0.0f, 0.2f, 1.0f);
+    seq[5] = core_input(0.5f, 0.2f, 0.0f, 0.0f, 0.2f, 1.0f);
+}
+
+START_TEST(sequence_switches)
+{
+    core_law_t l = law();
+    core_state_buf_t st;
+    dock_input_t seq[6];
+    dock_output_t out;
+    int k;
+    sequence(seq);
+    core_law_fresh(&l, &st);
+    for (k = 0; k < 6; ++k) {
+        ck_assert_int_eq(l.step(st.bytes, l.params, &seq[k], &out), DOCK_OK);
+        ck_assert_int_eq(out.mode,
+                         (k < 3) ? DOCK_MODE_TD_CROSS_TRACK : DOCK_MODE_TD_FINAL_ALIGN);
+    }
+}
+END_TEST
+
+START_TEST(bad_field)
+{
+    const core_law_t l = law();
+    dock_input_t seq[6];
+    sequence(seq);
+    core_check_bad_field(&l, seq, 6, 1, _i);
+    core_check_bad_field(&l, seq, 6, 3, _i); /* instead of the switching step */
+    core_check_bad_field(&l, seq, 6, 5, _i); /* in final alignment */
+}
+END_TEST
+
+START_TEST(bad_first_step)
+{
+    const core_law_t l = law();
+    core_check_bad_first_step(&l);
+}
+END_TEST
+
+START_TEST(nulls)
+{
+    const core_law_t l = law();
+    core_check_step_nulls(&l);
+}
+END_TEST
+
+START_TEST(extremes)
+{
+    const core_law_t l = law();
+    core_check_extremes(&l);
+}
+END_TEST
+
+static Suite *touchdown_suite(void)
+{
+    Suite *s = suite_create("touchdown");
+    TCase *tc;
+
+    tc = tcase_create("params");
+    tcase_add_test(tc, defaults);
+    tcase_add_loop_test(tc, validate_table, 0,
+                        (int)(sizeof(VALIDATE_CASES) / sizeof(VALIDATE_CASES[0])));
+    tcase_add_test(tc, validate_null);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("init_marker");
+    tcase_add_test(tc, init_marker);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("phases_eqs_9_12");
+    tcase_add_test(tc, phase_sequence_by_hand);
+    tcase_add_loop_test(tc, switch_distance, 0, (int)(sizeof(DF_CASES) / sizeof(DF_CASES[0])));
+    tcase_add_test(tc, zero_crab_angle);
+    tcase_add_test(tc, cosine_profile);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("anti_windup");
+    tcase_add_test(tc, pid_anti_windup_in_cross_track);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("safe_output");
+    tcase_add_test(tc, sequence_switches);
+    tcase_add_loop_test(tc, bad_field, 0, CORE_N_INPUT_FIELDS);
+    tcase_add_test(tc, bad_first_step);
+    tcase_add_test(tc, nulls);
+    tcase_add_test(tc, extremes);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(touchdown_suite());
+    int failed;
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return (failed == 0) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
