@@ -79,10 +79,13 @@ Vector6d Hydrodynamics::wrench(const Vector6d& nu_r, const Eigen::Matrix3d& R_db
         my -= x * dz;   // moment about y of a z-force at station x
     }
 
-    // Stern lift at x_s: lateral force proportional to surge speed times the local cross speed.
+    // Stern lift at x_s: a lateral force opposing the local cross speed, proportional to |u| (the
+    // lift of a surface at small incidence, k |u| * cross speed). With |u| it always dissipates
+    // energy; with u it would turn into negative yaw/pitch damping when going astern.
     const double xs = p_.stern_lift_x_m;
-    const double ly = -p_.stern_lift_kgpm * u * (v + xs * r);
-    const double lz = -p_.stern_lift_kgpm * u * (w - xs * q);
+    const double ku = p_.stern_lift_kgpm * std::fabs(u);
+    const double ly = -ku * (v + xs * r);
+    const double lz = -ku * (w - xs * q);
     fy += ly;
     fz += lz;
     mz += xs * ly;

@@ -81,6 +81,11 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
         throw std::invalid_argument("PlantOptions: max_contacts must be 1..64");
     }
     ode_thread_init();
+    vehicle_mass_ = vehicle.mass_kg;
+    for (int i = 0; i < 3; ++i) {
+        contact_scale_[i] = (vehicle.mass_kg + vehicle.added_mass[i]) / vehicle.mass_kg;
+    }
+    inertia_ = Eigen::Vector3d(vehicle.inertia_kgm2[0], vehicle.inertia_kgm2[1], vehicle.inertia_kgm2[2]);
     world_ = dWorldCreate();
     dWorldSetGravity(world_, 0.0, 0.0, 0.0);  // weight and buoyancy are in Hydrodynamics::wrench
     dWorldSetERP(world_, 0.2);
@@ -97,7 +102,10 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
     dMassSetParameters(&m, vehicle.mass_kg, 0.0, 0.0, 0.0, vehicle.inertia_kgm2[0], vehicle.inertia_kgm2[1],
                        vehicle.inertia_kgm2[2], 0.0, 0.0, 0.0);
     dBodySetMass(body_, &m);
-    dBodySetGyroscopicMode(body_, 1);
+    // Gyroscopic term off: Hydrodynamics already contains w x (I w) in C_RB, and ODE 0.16's own
+    // (implicit) gyroscopic handling would not cancel it exactly (it drained roll and fed energy
+    // into the other axes in a no-damping energy test). See substep().
+    dBodySetGyroscopicMode(body_, 0);
     dBodySetAutoDisableFlag(body_, 0);
 
     // Hull: a capsule of the vehicle's length and diameter along body x (ODE capsules run along
@@ -191,9 +199,14 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
 
     const Vector6d tau_thr = thrusters_.step(h, setpoints, nu_r);
     const Vector6d nu_r_dot = hydro_.relative_acceleration(nu_r, R, tau_thr);
-    const Vector6d tau_rb = hydro_.rigid_body_wrench(nu_r, nu_r_dot);
-    const Eigen::Vector3d f = R * tau_rb.head<3>();
-    const Eigen::Vector3d t = R * tau_rb.tail<3>();
+    // Equivalent wrench for ODE's rigid body (mass m, inertia I, gyroscopic term off), which
+    // integrates m a_D = F_D and I_D w_dot_D = T_D in {D}. With a_D = R (v_dot + w x v) and
+    // w_dot_D = R w_dot: F_D = R m (v_r_dot + w x v_r) (Fossen Property 8.1), T_D = R I w_dot.
+    const Eigen::Vector3d w_b = nu_r.tail<3>();
+    const Eigen::Vector3d f_b = vehicle_mass_ * (nu_r_dot.head<3>() + w_b.cross(nu_r.head<3>()));
+    const Eigen::Vector3d t_b = inertia_.cwiseProduct(nu_r_dot.tail<3>());
+    const Eigen::Vector3d f = R * f_b;
+    const Eigen::Vector3d t = R * t_b;
     dBodyAddForce(body_, f[0], f[1], f[2]);
     dBodyAddTorque(body_, t[0], t[1], t[2]);
 
@@ -203,8 +216,14 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
         const StationParams& sp = station_->params();
         for (int i = 0; i < n; ++i) {
             dContact& c = contacts_[i];
+            // ODE's constraint solver sees the rigid mass m; the vehicle's inertia along a body
+            // axis is m + A_i = s_i m. The normal impulse ODE finds is 1/s_n of the physical one,
+            // so the friction bound is rescaled to keep the physical mu on the physical normal
+            // force for sliding along the hull axis: mu_ode = mu s_n / s_x (docs/plant.md).
+            const Eigen::Vector3d n_b = R.transpose() * Eigen::Vector3d(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2]);
+            const double s_n = n_b.cwiseProduct(n_b).dot(contact_scale_);
             c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
-            c.surface.mu = sp.friction_mu;
+            c.surface.mu = sp.friction_mu * s_n / contact_scale_[0];
             c.surface.bounce = sp.bounce;
             c.surface.bounce_vel = sp.bounce_min_vel_mps;
             c.surface.soft_erp = sp.soft_erp;
@@ -216,8 +235,14 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
         // dWorldStep (Dantzig LCP) near the station: its result does not depend on ODE's global
         // random generator, which dWorldQuickStep uses to reorder constraints.
         dWorldStep(world_, h);
+        // Physical contact impulse: the momentum change ODE's contact forces cause on the rigid
+        // body, M_RB dv, is (m + A_i) dv for the real vehicle, axis by axis: scale by s_i.
+        Eigen::Vector3d f_ode = Eigen::Vector3d::Zero();
         for (int i = 0; i < n; ++i) {
-            impulse += h * Eigen::Vector3d(feedback_[i].f1[0], feedback_[i].f1[1], feedback_[i].f1[2]);
+            f_ode += Eigen::Vector3d(feedback_[i].f1[0], feedback_[i].f1[1], feedback_[i].f1[2]);
+        }
+        if (n > 0) {
+            impulse += h * (R * contact_scale_.cwiseProduct(R.transpose() * f_ode));
         }
         dJointGroupEmpty(contact_group_);
     } else {

@@ -4,6 +4,7 @@
 //   m = 52 kg, B - W = 5.5 N, W = 52 * 9.81 = 510.12 N, B = 515.62 N, BG = 0.04 m,
 //   rho = 1025, r = 0.115 m, L = 1.6 m, Cd = 1.2, linear damping (5, 10, 10, 2, 5, 5).
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -177,6 +178,42 @@ START_TEST(test_rigid_coriolis) {
 }
 END_TEST
 
+START_TEST(test_passivity) {
+    // Without restoring (neutral, CB at CG, level) the hydrodynamic wrench never does positive
+    // work on the vehicle: nu . f = -nu.C_A nu (= 0, C_A skew) - nu.D nu (<= 0) + stern lift (<= 0),
+    // for any velocity, ahead or astern. 2000 seeded random velocities.
+    sil::VehicleParams p = sil::sparus2_params();
+    p.net_buoyancy_n = 0.0;
+    p.cb_above_cg_m = 0.0;
+    const sil::Hydrodynamics h(p);
+    std::uint64_t x = 0x9E3779B97F4A7C15ULL;
+    auto next = [&x]() {  // xorshift64, mapped to [-2, 2)
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        return 4.0 * static_cast<double>(x >> 11) * 0x1.0p-53 - 2.0;
+    };
+    for (int k = 0; k < 2000; ++k) {
+        Vector6d nu;
+        for (int i = 0; i < 6; ++i) {
+            nu[i] = next();
+        }
+        const Vector6d f = h.wrench(nu, Eigen::Matrix3d::Identity());
+        ck_assert_double_le(nu.dot(f), 1e-9);
+    }
+    // The added-mass Coriolis part alone is workless: with all damping and lift off, nu . f = 0.
+    p.linear_damping = {0, 0, 0, 0, 0, 0};
+    p.surge_quadratic_damping = 0.0;
+    p.roll_quadratic_damping = 0.0;
+    p.crossflow_cd = 0.0;
+    p.stern_lift_kgpm = 0.0;
+    const sil::Hydrodynamics h0(p);
+    Vector6d nu;
+    nu << 1.0, 0.3, -0.2, 0.5, 0.4, -0.6;
+    ck_assert_double_eq_tol(nu.dot(h0.wrench(nu, Eigen::Matrix3d::Identity())), 0.0, 1e-12);
+}
+END_TEST
+
 START_TEST(test_param_validation) {
     const struct {
         const char* what;
@@ -223,6 +260,7 @@ Suite* hydro_suite() {
     tcase_add_test(tc, test_surge_damping);
     tcase_add_test(tc, test_crossflow_sway_and_yaw);
     tcase_add_test(tc, test_munk_moment_and_stern_lift);
+    tcase_add_test(tc, test_passivity);
     suite_add_tcase(s, tc);
     tc = tcase_create("inertia");
     tcase_add_test(tc, test_added_mass_acts_as_inertia);

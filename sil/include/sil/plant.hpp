@@ -6,9 +6,9 @@
 // the body frame {B} (x forward, y starboard, z down) with its origin at the CG.
 //
 // Added mass: each (sub)step solves (M_RB + M_A) nu_r_dot = tau - C_RB nu_r - C_A nu_r - D nu_r - g
-// for nu_r_dot from the current state and hands ODE the wrench M_RB nu_r_dot + C_RB(nu_r) nu_r
-// (minus nothing: ODE adds the gyroscopic term itself), so the body's rigid mass integrates
-// exactly the full model's acceleration. Explicit in the forces, no feedback of a lagged
+// for nu_r_dot from the current state and hands ODE the wrench that makes its rigid body (mass m,
+// inertia I, ODE's gyroscopic term off) accelerate by exactly that: F = R m (v_r_dot + w x v_r),
+// T = R I w_dot. Explicit in the forces, no feedback of a lagged
 // acceleration; see docs/plant.md for the stability argument at the 100 Hz step.
 //
 // Note for the low-level controller: the vehicle is 5.5 N positively buoyant (Stonefish); depth
@@ -48,6 +48,7 @@ struct PlantTruth {
     int contact_count = 0;                     ///< most vehicle-station contact points in any sub-step of the step [count]
     double contact_force_n = 0.0;              ///< |mean over the step of the summed contact force| [N] (impulse = this * dt)
     std::array<double, 3> contact_force_d_n{}; ///< that mean contact force on the vehicle, in {D} [N]
+                                               ///< (physical: includes the added-mass share, docs/plant.md)
     bool near_station = false;                 ///< the step ran with collision and sub-steps
     std::array<double, 3> setpoint{};          ///< clamped thruster setpoints [1]
     std::array<double, 3> rotor_rps{};         ///< rotor speeds [rev/s]
@@ -116,6 +117,9 @@ private:
     std::array<dContact, 64> contacts_{};
     std::array<dJointFeedback, 64> feedback_{};
     Eigen::Vector3d current_d_ = Eigen::Vector3d::Zero();
+    double vehicle_mass_ = 0.0;
+    Eigen::Vector3d contact_scale_ = Eigen::Vector3d::Ones();  // (m + A_i) / m, body axes
+    Eigen::Vector3d inertia_ = Eigen::Vector3d::Zero();
     double near_lo_[3] = {0, 0, 0};
     double near_hi_[3] = {0, 0, 0};
     bool has_reset_ = false;

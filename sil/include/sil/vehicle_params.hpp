@@ -34,7 +34,7 @@ struct VehicleParams {
     int crossflow_strips = 0;                     ///< strips of the cross-flow integral over the hull [count]
     // Stern lift (hull afterbody + thruster nacelles), counteracting the Munk moment
     double stern_lift_x_m = 0.0;                  ///< body x of the stern lift's point of action [m] (< 0)
-    double stern_lift_kgpm = 0.0;                 ///< lift coefficient k: Y = -k u v_s, Z = -k u w_s [kg/m]
+    double stern_lift_kgpm = 0.0;                 ///< lift coefficient k: Y = -k |u| v_s, Z = -k |u| w_s [kg/m]
     // Thrusters (index as sil::ThrusterIndex)
     std::array<ThrusterParams, 3> thrusters{};
     // Calibration target

@@ -1,0 +1,450 @@
+// Check suite of the plant (sil/plant.hpp): steady speed, drift with the current, added mass in
+// the acceleration from rest, restoring moments, collisions with the funnel (rim hit, straight
+// entry, resting in the tube), long-run stability, determinism and input checks.
+// Golden values are derived by hand in the comments from docs/parameters-plant.md.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "sil/plant.hpp"
+
+// check.h last: it defines a macro named fail that clashes with std::basic_ios::fail.
+#include <check.h>
+
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr double kHullR = 0.115;
+constexpr double kHalfSegment = 0.8 - kHullR;  // capsule axis segment half-length [m]
+
+// Heave setpoint holding z = 0: feed-forward for the 5.5 N of net buoyancy
+// (n = sqrt(5.5 / (rho D^4 kT)) = sqrt(5.5 / (0.041984 * 0.537)) = 15.62 rev/s -> 15.62 / 66.67
+// = 0.2343), plus a PD term on depth (z down: above the target -> more downward thrust).
+double depth_hold(const sil::PlantTruth& t) {
+    const double s = 0.2343 - 2.0 * t.pos_m[2] - 2.0 * t.nu_ground[2];
+    return s > 1.0 ? 1.0 : (s < -1.0 ? -1.0 : s);
+}
+
+// The funnel wall's cross-section in the (x, r) half-plane for the default station, written out
+// from the stated geometry (mouth r 0.50 at x -0.70, throat r 0.16 at 0, tube to 1.60, end plate,
+// wall 0.03 m): independent of sil::station_profile.
+const double kWall[][2] = {{-0.70, 0.50}, {0.0, 0.16}, {1.60, 0.16}, {1.60, 0.0},
+                           {1.63, 0.0},   {1.63, 0.19}, {0.0, 0.19}, {-0.70, 0.53}};
+constexpr int kWallN = 8;
+
+// Signed distance from (x, r) to the wall cross-section: negative inside the solid.
+double wall_distance(double x, double r) {
+    double dmin = 1e300;
+    bool inside = false;
+    for (int i = 0; i < kWallN; ++i) {
+        const double* a = kWall[i];
+        const double* b = kWall[(i + 1) % kWallN];
+        const double ex = b[0] - a[0], er = b[1] - a[1];
+        double t = ((x - a[0]) * ex + (r - a[1]) * er) / (ex * ex + er * er);
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+        const double dx = x - (a[0] + t * ex), dr = r - (a[1] + t * er);
+        dmin = std::fmin(dmin, std::sqrt(dx * dx + dr * dr));
+        if ((a[1] > r) != (b[1] > r)) {
+            const double xc = a[0] + (r - a[1]) / (b[1] - a[1]) * ex;
+            if (x < xc) {
+                inside = !inside;
+            }
+        }
+    }
+    return inside ? -dmin : dmin;
+}
+
+// Smallest distance of the hull's axis segment (17 samples) to the wall minus the hull radius:
+// below zero means the hull overlaps the wall by that much.
+double hull_clearance(const sil::PlantTruth& t) {
+    double ax[3];
+    for (int i = 0; i < 3; ++i) {
+        ax[i] = (t.nose_m[i] - t.pos_m[i]) / 0.8;
+    }
+    double c = 1e300;
+    for (int k = -8; k <= 8; ++k) {
+        const double s = kHalfSegment * k / 8.0;
+        const double x = t.pos_m[0] + s * ax[0];
+        const double y = t.pos_m[1] + s * ax[1];
+        const double z = t.pos_m[2] + s * ax[2];
+        c = std::fmin(c, wall_distance(x, std::sqrt(y * y + z * z)) - kHullR);
+    }
+    return c;
+}
+
+double ground_speed(const sil::PlantTruth& t) {
+    return std::sqrt(t.nu_ground[0] * t.nu_ground[0] + t.nu_ground[1] * t.nu_ground[1] +
+                     t.nu_ground[2] * t.nu_ground[2]);
+}
+
+// ------------------------------------------------------------------------------ free water
+
+START_TEST(test_steady_full_speed) {
+    // Full forward thrust in still water settles at the calibrated 1.54 m/s (Table 3: 3 kn).
+    sil::Plant p;
+    p.reset(-500.0, 0.0, 0.0, 0.0, 0.0);
+    for (int i = 0; i < 6000; ++i) {
+        p.step(kDt, {1.0, 1.0, depth_hold(p.truth())});
+    }
+    const sil::PlantTruth& t = p.truth();
+    ck_assert_double_eq_tol(t.nu_ground[0], 1.54, 0.05 * 1.54);
+    ck_assert_double_eq_tol(t.nu_ground[1], 0.0, 1e-6);
+    ck_assert_double_eq_tol(t.rpy_rad[2], 0.0, 1e-6);
+    ck_assert_double_eq_tol(t.pos_m[2], 0.0, 0.02);
+    // The thrust balances the drag: 2 * 92.6358 N at 1.54 m/s (see test_hydrodynamics).
+    ck_assert_double_eq_tol(t.surge_force_n, 185.27, 0.05 * 185.27);
+}
+END_TEST
+
+START_TEST(test_drift_with_current) {
+    // Thrusters off, current (0.3, -0.2) m/s: after the transient the vehicle moves with the water.
+    sil::Plant p;
+    p.reset(-500.0, 0.0, 0.7, 0.3, -0.2);
+    for (int i = 0; i < 12000; ++i) {
+        p.step(kDt, {0.0, 0.0, depth_hold(p.truth())});
+    }
+    const double x0 = p.truth().pos_m[0], y0 = p.truth().pos_m[1];
+    for (int i = 0; i < 1000; ++i) {
+        p.step(kDt, {0.0, 0.0, depth_hold(p.truth())});
+    }
+    const double vx = (p.truth().pos_m[0] - x0) / 10.0;
+    const double vy = (p.truth().pos_m[1] - y0) / 10.0;
+    const double c = std::sqrt(0.3 * 0.3 + 0.2 * 0.2);
+    ck_assert_double_le(std::hypot(vx - 0.3, vy + 0.2), 0.01 * c);
+    const sil::PlantTruth& t = p.truth();
+    ck_assert_double_le(std::hypot(t.nu_water[0], t.nu_water[1]), 0.01 * c);
+    ck_assert_double_eq(t.current_mps[0], 0.3);
+    ck_assert_double_eq(t.current_mps[1], -0.2);
+}
+END_TEST
+
+START_TEST(test_added_mass_from_rest) {
+    // Rotor time constant 1e-6 s: the rotors reach n_max within the first step, so the first
+    // step's acceleration is the thrust over the total inertia.
+    // Surge: 2 * rho D^4 kT n^2 = 2 * 130.2437 = 260.4874 N; m + X_udot = 52 + 1.902 = 53.902 kg;
+    //   a = 4.83261 m/s^2 -> u after 0.01 s = 0.0483261 m/s (rigid mass alone: 0.0500937).
+    // Heave: 100.2018 - 5.5 (net buoyancy) = 94.7018 N; m + Z_wdot = 52 + 68.138 = 120.138 kg;
+    //   a = 0.788275 m/s^2 -> w after 0.01 s = 0.00788275 m/s (rigid mass alone: 0.0182119).
+    sil::VehicleParams vp = sil::sparus2_params();
+    for (auto& th : vp.thrusters) {
+        th.time_constant_s = 1e-6;
+    }
+    sil::Plant p(vp, sil::StationParams{});
+    p.reset(-100.0, 0.0, 0.0, 0.0, 0.0);
+    p.step(kDt, {1.0, 1.0, 0.0});
+    ck_assert_double_eq_tol(p.truth().nu_ground[0], 0.0483261, 0.002 * 0.0483261);
+    p.reset(-100.0, 0.0, 0.0, 0.0, 0.0);
+    p.step(kDt, {0.0, 0.0, 1.0});
+    ck_assert_double_eq_tol(p.truth().nu_ground[2], 0.00788275, 0.002 * 0.00788275);
+    ck_assert_double_eq_tol(p.truth().nu_ground[0], 0.0, 1e-12);
+}
+END_TEST
+
+START_TEST(test_roll_restoring) {
+    // Rolled 0.5 rad at rest. Linearised: omega_n = sqrt(B BG / Ixx) = sqrt(515.62*0.04/0.47)
+    // = 6.624 rad/s, zeta = K_p / (2 sqrt(B BG Ixx)) = 2 / (2 * 3.113) = 0.321, omega_d = 6.273;
+    // released from rest, the first zero crossing is at (pi - atan(sqrt(1-zeta^2)/zeta)) / omega_d
+    // = (3.1416 - 1.2445) / 6.273 = 0.302 s (+-20 % for the sin and |p|p nonlinearities).
+    sil::Plant p;
+    sil::PlantInitialState s;
+    s.pos_m = {-100.0, 0.0, 0.0};
+    s.rpy_rad = {0.5, 0.0, 0.3};
+    p.reset(s);
+    double t_cross = -1.0;
+    double peak_late = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+        p.step(kDt, {0.0, 0.0, depth_hold(p.truth())});
+        const double roll = p.truth().rpy_rad[0];
+        if (t_cross < 0.0 && roll <= 0.0) {
+            t_cross = p.truth().time_s;
+        }
+        if (p.truth().time_s > 20.0) {
+            peak_late = std::fmax(peak_late, std::fabs(roll));
+        }
+    }
+    ck_assert_double_ge(t_cross, 0.24);
+    ck_assert_double_le(t_cross, 0.36);
+    ck_assert_double_le(peak_late, 0.01);
+}
+END_TEST
+
+START_TEST(test_pitch_restoring) {
+    // Pitched 0.3 rad nose up at rest: the CB above the CG brings it back (and holds it level).
+    sil::Plant p;
+    sil::PlantInitialState s;
+    s.pos_m = {-100.0, 0.0, 0.0};
+    s.rpy_rad = {0.0, 0.3, 0.0};
+    p.reset(s);
+    double min_pitch = 1.0;
+    for (int i = 0; i < 4000; ++i) {
+        p.step(kDt, {0.0, 0.0, depth_hold(p.truth())});
+        min_pitch = std::fmin(min_pitch, p.truth().rpy_rad[1]);
+    }
+    ck_assert_double_lt(min_pitch, 0.0);                      // it swung through level
+    ck_assert_double_le(std::fabs(p.truth().rpy_rad[1]), 0.01);  // and settled there
+}
+END_TEST
+
+START_TEST(test_frames_and_reset) {
+    // Heading pi is reported as -pi ([-pi, pi)); nose = CG + 0.8 m along the heading.
+    sil::Plant p;
+    p.reset(-10.0, 2.0, 3.14159265358979323846, 0.0, 0.0);
+    ck_assert_double_eq_tol(p.truth().rpy_rad[2], -3.14159265358979323846, 1e-12);
+    p.reset(-10.0, 2.0, 0.5, 0.3, 0.0);
+    const sil::PlantTruth& t = p.truth();
+    ck_assert_double_eq_tol(t.nose_m[0], -10.0 + 0.8 * std::cos(0.5), 1e-12);
+    ck_assert_double_eq_tol(t.nose_m[1], 2.0 + 0.8 * std::sin(0.5), 1e-12);
+    ck_assert_double_eq_tol(t.nose_m[2], 0.0, 1e-12);
+    // At rest over ground in a current (0.3, 0): through the water the vehicle moves at -c,
+    // in the body frame (-0.3 cos 0.5, +0.3 sin 0.5).
+    ck_assert_double_eq_tol(t.nu_water[0], -0.3 * std::cos(0.5), 1e-12);
+    ck_assert_double_eq_tol(t.nu_water[1], 0.3 * std::sin(0.5), 1e-12);
+    ck_assert_double_eq_tol(t.nu_ground[0], 0.0, 1e-12);
+    ck_assert_double_eq(t.time_s, 0.0);
+    // Turning: port forward, starboard back -> yaw rate to starboard (r > 0), heading grows.
+    p.reset(-50.0, 0.0, 0.0, 0.0, 0.0);
+    for (int i = 0; i < 200; ++i) {
+        p.step(kDt, {0.5, -0.5, depth_hold(p.truth())});
+    }
+    ck_assert_double_gt(p.truth().nu_ground[5], 0.0);
+    ck_assert_double_gt(p.truth().rpy_rad[2], 0.0);
+    ck_assert_double_gt(p.truth().yaw_moment_nm, 0.0);
+    ck_assert_double_eq_tol(p.truth().time_s, 2.0, 1e-9);
+    ck_assert_int_eq(static_cast<int>(p.truth().step_count), 200);
+}
+END_TEST
+
+// ---------------------------------------------------------------------------------- station
+
+START_TEST(test_rim_hit) {
+    // Aimed at the rim: 4 m out, 0.45 m off the axis (hull spans y 0.335..0.565, rim r = 0.50),
+    // full thrust. The hull hits the funnel, loses speed, and never overlaps a wall.
+    sil::Plant p;
+    p.reset(-4.0, 0.45, 0.0, 0.0, 0.0);
+    double speed_before = 0.0;
+    double first_contact_t = -1.0;
+    double min_speed_after = 1e9;
+    double worst_clearance = 1e9;
+    int contact_steps = 0;
+    double peak_force = 0.0;
+    for (int i = 0; i < 1000; ++i) {
+        p.step(kDt, {1.0, 1.0, depth_hold(p.truth())});
+        const sil::PlantTruth& t = p.truth();
+        worst_clearance = std::fmin(worst_clearance, hull_clearance(t));
+        if (t.contact_count > 0) {
+            ++contact_steps;
+            peak_force = std::fmax(peak_force, t.contact_force_n);
+            if (first_contact_t < 0.0) {
+                first_contact_t = t.time_s;
+            }
+        }
+        if (first_contact_t < 0.0) {
+            speed_before = ground_speed(t);
+        } else if (t.time_s <= first_contact_t + 1.0) {
+            min_speed_after = std::fmin(min_speed_after, ground_speed(t));
+        }
+    }
+    ck_assert_double_gt(first_contact_t, 0.0);
+    ck_assert_int_gt(contact_steps, 0);
+    ck_assert_double_gt(peak_force, 10.0);
+    ck_assert_double_gt(speed_before, 1.4);
+    ck_assert_double_lt(min_speed_after, 0.7 * speed_before);
+    ck_assert_double_ge(worst_clearance, -0.02);  // 2 cm: contact softness plus 48-facet chords
+}
+END_TEST
+
+START_TEST(test_straight_entry_rests_in_tube) {
+    // Down the axis at 0.6 setpoint for 9 s, then thrusters off (heave too) for 6 s. The hull slides
+    // in, stops at the end plate, and rests floating against the tube's top: CG z = -(0.16 - 0.115)
+    // = -0.045 m, the contact carrying the 5.5 N of net buoyancy.
+    sil::Plant p;
+    p.reset(-4.0, 0.0, 0.0, 0.0, 0.0);
+    double worst_clearance = 1e9;
+    for (int i = 0; i < 1500; ++i) {
+        const bool driving = i < 900;
+        const double s = driving ? 0.6 : 0.0;
+        p.step(kDt, {s, s, driving ? depth_hold(p.truth()) : 0.0});
+        worst_clearance = std::fmin(worst_clearance, hull_clearance(p.truth()));
+    }
+    const sil::PlantTruth& t = p.truth();
+    ck_assert_double_ge(worst_clearance, -0.02);
+    ck_assert_double_ge(t.pos_m[0], 0.6);   // CG inside the tube (tube x 0..1.6, hull half-length 0.8)
+    ck_assert_double_le(t.nose_m[0], 1.62);
+    ck_assert_double_le(std::hypot(t.pos_m[1], t.pos_m[2]), 0.16 - kHullR + 0.01);
+    ck_assert_double_eq_tol(t.pos_m[2], -0.045, 0.01);
+    ck_assert_double_le(ground_speed(t), 0.01);
+    ck_assert_int_gt(t.contact_count, 0);
+    ck_assert_double_eq_tol(t.contact_force_n, 5.5, 1.0);
+    ck_assert(t.near_station);
+}
+END_TEST
+
+START_TEST(test_far_steps_skip_collision) {
+    sil::Plant p;
+    p.reset(-50.0, 0.0, 0.0, 0.0, 0.0);
+    p.step(kDt, {1.0, 1.0, 0.0});
+    ck_assert(!p.truth().near_station);
+    ck_assert_int_eq(p.truth().contact_count, 0);
+    ck_assert_double_eq(p.truth().contact_force_n, 0.0);
+    p.reset(-1.5, 0.0, 0.0, 0.0, 0.0);
+    p.step(kDt, {0.0, 0.0, 0.0});
+    ck_assert(p.truth().near_station);
+}
+END_TEST
+
+// ----------------------------------------------------------------------- robustness, determinism
+
+double uniform_pm1(std::mt19937_64& g) { return 2.0 * static_cast<double>(g() >> 11) * 0x1.0p-53 - 1.0; }
+
+START_TEST(test_long_random_run_stable) {
+    // 2000 s of random setpoints (held 2 s each) far from the station, then 60 s next to it.
+    std::mt19937_64 g(20261212u);
+    sil::Plant p;
+    p.reset(-1000.0, 0.0, 0.0, 0.2, -0.3);
+    std::array<double, 3> sp{0.0, 0.0, 0.0};
+    double max_speed = 0.0, max_rate = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+        if (i % 200 == 0) {
+            sp = {uniform_pm1(g), uniform_pm1(g), uniform_pm1(g)};
+        }
+        p.step(kDt, sp);  // throws std::runtime_error on a non-finite state
+        const sil::PlantTruth& t = p.truth();
+        max_speed = std::fmax(max_speed, ground_speed(t));
+        max_rate = std::fmax(max_rate, std::sqrt(t.nu_ground[3] * t.nu_ground[3] + t.nu_ground[4] * t.nu_ground[4] +
+                                                  t.nu_ground[5] * t.nu_ground[5]));
+    }
+    ck_assert_double_le(max_speed, 3.0);
+    ck_assert_double_le(max_rate, 5.0);
+    p.reset(-2.5, 0.1, 0.0, 0.1, 0.1);
+    double worst_clearance = 1e9;
+    for (int i = 0; i < 6000; ++i) {
+        if (i % 100 == 0) {
+            sp = {0.5 + 0.5 * uniform_pm1(g), 0.5 + 0.5 * uniform_pm1(g), 0.0};
+        }
+        sp[2] = depth_hold(p.truth());
+        p.step(kDt, sp);
+        worst_clearance = std::fmin(worst_clearance, hull_clearance(p.truth()));
+    }
+    ck_assert_double_ge(worst_clearance, -0.02);
+}
+END_TEST
+
+std::vector<double> record_run() {
+    sil::Plant p;
+    p.reset(-4.0, 0.3, 0.1, 0.2, -0.1);
+    std::vector<double> out;
+    for (int i = 0; i < 1000; ++i) {
+        p.step(kDt, {0.9, 0.8, depth_hold(p.truth())});
+        const sil::PlantTruth& t = p.truth();
+        out.push_back(t.time_s);
+        out.insert(out.end(), t.pos_m.begin(), t.pos_m.end());
+        out.insert(out.end(), t.rpy_rad.begin(), t.rpy_rad.end());
+        out.insert(out.end(), t.nu_ground.begin(), t.nu_ground.end());
+        out.insert(out.end(), t.nu_water.begin(), t.nu_water.end());
+        out.insert(out.end(), t.nose_m.begin(), t.nose_m.end());
+        out.insert(out.end(), t.rotor_rps.begin(), t.rotor_rps.end());
+        out.insert(out.end(), t.thrust_n.begin(), t.thrust_n.end());
+        out.push_back(t.contact_count);
+        out.push_back(t.contact_force_n);
+    }
+    return out;
+}
+
+START_TEST(test_determinism) {
+    // The same run twice in this thread and once in another thread: bit-identical truth,
+    // including the steps in contact with the funnel.
+    const std::vector<double> a = record_run();
+    const std::vector<double> b = record_run();
+    std::vector<double> c;
+    std::thread th([&c] { c = record_run(); });
+    th.join();
+    ck_assert_uint_eq(a.size(), b.size());
+    ck_assert_uint_eq(a.size(), c.size());
+    ck_assert_int_eq(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+    ck_assert_int_eq(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+    double contacts = 0.0;
+    for (size_t i = 0; i + 1 < a.size(); i += 39) {
+        contacts += a[i + 37];
+    }
+    ck_assert_double_gt(contacts, 0.0);  // the recorded run did touch the station
+}
+END_TEST
+
+// ---------------------------------------------------------------------------------- errors
+
+template <typename E, typename F>
+bool throws(F f) {
+    try {
+        f();
+    } catch (const E&) {
+        return true;
+    }
+    return false;
+}
+
+START_TEST(test_bad_input) {
+    sil::Plant p;
+    ck_assert(throws<std::logic_error>([&] { p.step(kDt, {0.0, 0.0, 0.0}); }));
+    p.reset(-10.0, 0.0, 0.0, 0.0, 0.0);
+    ck_assert(throws<std::invalid_argument>([&] { p.step(0.0, {0.0, 0.0, 0.0}); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.step(0.06, {0.0, 0.0, 0.0}); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.step(std::nan(""), {0.0, 0.0, 0.0}); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.step(kDt, {0.0, std::nan(""), 0.0}); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.step(kDt, {0.0, 0.0, HUGE_VAL}); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.reset(std::nan(""), 0.0, 0.0, 0.0, 0.0); }));
+    ck_assert(throws<std::invalid_argument>([&] { p.reset(0.0, 0.0, 0.0, HUGE_VAL, 0.0); }));
+    // A rejected step leaves the state untouched.
+    ck_assert_double_eq(p.truth().time_s, 0.0);
+    sil::PlantOptions o;
+    o.near_substeps = 0;
+    ck_assert(throws<std::invalid_argument>([&] { sil::Plant q(sil::sparus2_params(), sil::StationParams{}, o); }));
+    o = sil::PlantOptions{};
+    o.max_contacts = 65;
+    ck_assert(throws<std::invalid_argument>([&] { sil::Plant q(sil::sparus2_params(), sil::StationParams{}, o); }));
+    sil::StationParams sp;
+    sp.throat_radius_m = 0.6;
+    ck_assert(throws<std::invalid_argument>([&] { sil::Plant q(sil::sparus2_params(), sp); }));
+}
+END_TEST
+
+Suite* plant_suite() {
+    Suite* s = suite_create("plant");
+    TCase* tc = tcase_create("free_water");
+    tcase_add_test(tc, test_steady_full_speed);
+    tcase_add_test(tc, test_drift_with_current);
+    tcase_add_test(tc, test_added_mass_from_rest);
+    tcase_add_test(tc, test_roll_restoring);
+    tcase_add_test(tc, test_pitch_restoring);
+    tcase_add_test(tc, test_frames_and_reset);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("station");
+    tcase_add_test(tc, test_rim_hit);
+    tcase_add_test(tc, test_straight_entry_rests_in_tube);
+    tcase_add_test(tc, test_far_steps_skip_collision);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("robustness");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_long_random_run_stable);
+    tcase_add_test(tc, test_determinism);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("errors");
+    tcase_add_test(tc, test_bad_input);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+}  // namespace
+
+int main() {
+    SRunner* sr = srunner_create(plant_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
