@@ -9,8 +9,12 @@
 
 #include "libdock/dock_common.h"
 
-/** Names indexed by method id (index 0 unused). */
-static const char *const k_method_names[DOCK_METHOD_COUNT + 1] = {
+/** Longest name ("pure-pursuit", "sliding-path") plus its NUL. */
+#define DOCK_METHOD_NAME_SIZE 13
+
+/** Names indexed by method id (index 0 unused). A char array, not a table of pointers, so that
+ *  it is plain read-only data even in position-independent code (no relocations, no RAM). */
+static const char k_method_names[DOCK_METHOD_COUNT + 1][DOCK_METHOD_NAME_SIZE] = {
     "", "pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path"};
 
 /** 1 when method is one of the seven ids. */
