@@ -67,7 +67,7 @@ START_TEST(defaults)
     ck_assert_float_eq(p.dt_s, 0.1f);
     ck_assert_float_eq(p.kp_rad_per_m, 0.18f);
     ck_assert_float_eq(p.ki_rad_per_m_s, 0.004f);
-    ck_assert_float_eq(p.kd_rad_s_per_m, 0.3f);
+    ck_assert_float_eq(p.kd_rad_s_per_m, 0.2f);
     ck_assert_float_eq(p.integral_limit_rad, 1.0f);
     ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
     ck_assert_int_eq(dock_cross_track_validate(&p), DOCK_OK);
@@ -82,7 +82,7 @@ typedef struct {
 } validate_case_t;
 
 static const validate_case_t VALIDATE_CASES[] = {
-    {"defaults", {0.1f, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_OK},
+    {"defaults", {0.1f, 0.18f, 0.004f, 0.2f, 1.0f, SIXTY_DEG_F}, DOCK_OK},
     {"P only, limit 90 deg", {0.1f, 0.18f, 0.0f, 0.0f, 0.0f, 1.5707963f}, DOCK_OK},
     {"dt NaN", {NAN, 0.18f, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
     {"kp NaN", {0.1f, NAN, 0.004f, 0.3f, 1.0f, SIXTY_DEG_F}, DOCK_E_PARAM_NONFINITE},
@@ -171,9 +171,9 @@ START_TEST(three_steps_by_hand)
 {
     /* Step 1, y = 1: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 = 0.0004; D = 0 (first)
      *   u = 0.1804 -> psi_d = -0.1804 (e > 0 turns back: psi_d < 0).
-     * Step 2, y = 1.5: P = 0.27; D = 0.3*(1.5 - 1)/0.1 = 1.5; I would be 0.25 (0.001):
-     *   u = 1.771 > 60 deg with e > 0: conditional integration keeps I = 0.1,
-     *   u = 0.27 + 0.0004 + 1.5 = 1.7704 -> clamped to 1.0471976 -> psi_d = -1.0471976.
+     * Step 2, y = 1.5: P = 0.27; D = 0.2*(1.5 - 1)/0.1 = 1.0; I would be 0.25 (0.001):
+     *   u = 1.271 > 60 deg with e > 0: conditional integration keeps I = 0.1,
+     *   u = 0.27 + 0.0004 + 1.0 = 1.2704 -> clamped to 1.0471976 -> psi_d = -1.0471976.
      * Step 3, y = 1.5: P = 0.27, D = 0, I = 0.1 + 0.15 = 0.25 -> 0.001: u = 0.271. */
     dock_cross_track_state_t s;
     dock_output_t out;
@@ -215,7 +215,7 @@ END_TEST
 START_TEST(no_windup_while_saturated)
 {
     /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5:
-     * step A: P = 0.09, D = 0.3*(0.5 - 100)/0.1 = -298.5 -> saturated the other way; e > 0 and
+     * step A: P = 0.09, D = 0.2*(0.5 - 100)/0.1 = -199 -> saturated the other way; e > 0 and
      *   u < 0 so it integrates: I = 0.05; psi_d = +1.0471976.
      * step B: P = 0.09, I = 0.1 -> 0.0004, D = 0: u = 0.0904 -> psi_d = -0.0904.
      * (A wound-up integrator, 100 * 10 = 1000 m s -> 4 rad, clamped to 1 rad, would give -60 deg.) */

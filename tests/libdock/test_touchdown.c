@@ -67,7 +67,7 @@ START_TEST(defaults)
     ck_assert_float_eq(p.dt_s, 0.1f);
     ck_assert_float_eq(p.kp_rad_per_m, 0.18f);
     ck_assert_float_eq(p.ki_rad_per_m_s, 0.004f);
-    ck_assert_float_eq(p.kd_rad_s_per_m, 0.3f);
+    ck_assert_float_eq(p.kd_rad_s_per_m, 0.2f);
     ck_assert_float_eq(p.integral_limit_rad, 1.0f);
     ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
     ck_assert_float_eq(p.yaw_rate_max_radps, 0.3f);

@@ -30,7 +30,7 @@ extern "C" {
 #define DOCK_CROSS_TRACK_DEFAULT_DT_S 0.1f               /**< default guidance step [s] (10 Hz) */
 #define DOCK_CROSS_TRACK_DEFAULT_KP_RAD_PER_M 0.18f      /**< default kp [rad/m] (about 1 / 5.5 m) */
 #define DOCK_CROSS_TRACK_DEFAULT_KI_RAD_PER_M_S 0.004f   /**< default ki [rad/(m s)] */
-#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M 0.3f     /**< default kd [rad s/m] */
+#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] */
 #define DOCK_CROSS_TRACK_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f /**< default |ki*I| limit [rad] (57 deg) */
 #define DOCK_CROSS_TRACK_DEFAULT_HEADING_LIMIT_RAD 1.04719755f /**< default |psi_d| limit [rad] (60 deg) */
 #define DOCK_CROSS_TRACK_MAX_HEADING_LIMIT_RAD 1.57079632679f  /**< largest accepted heading limit [rad] (90 deg) */
@@ -40,7 +40,7 @@ typedef struct {
     float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
     float kp_rad_per_m;        /**< proportional gain [rad/m], >= 0; default 0.18 */
     float ki_rad_per_m_s;      /**< integral gain [rad/(m s)], >= 0; default 0.004 */
-    float kd_rad_s_per_m;      /**< derivative gain [rad s/m], >= 0; default 0.3 */
+    float kd_rad_s_per_m;      /**< derivative gain [rad s/m], >= 0; default 0.2 */
     float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
     float heading_limit_rad;   /**< limit of |psi_d| [rad], 0 < limit <= pi/2; default pi/3 (60 deg) */
 } dock_cross_track_params_t;

@@ -34,7 +34,7 @@ extern "C" {
 #define DOCK_TOUCHDOWN_DEFAULT_DT_S 0.1f               /**< default guidance step [s] (10 Hz) */
 #define DOCK_TOUCHDOWN_DEFAULT_KP_RAD_PER_M 0.18f      /**< default kp [rad/m] (as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_KI_RAD_PER_M_S 0.004f   /**< default ki [rad/(m s)] (as cross_track.h) */
-#define DOCK_TOUCHDOWN_DEFAULT_KD_RAD_S_PER_M 0.3f     /**< default kd [rad s/m] (as cross_track.h) */
+#define DOCK_TOUCHDOWN_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] (as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f /**< default |ki*I| limit [rad] (as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_HEADING_LIMIT_RAD 1.04719755f /**< default |beta| limit [rad] (60 deg) */
 #define DOCK_TOUCHDOWN_DEFAULT_YAW_RATE_MAX_RADPS 0.3f /**< default r_max [rad/s] (assumed vehicle yaw-rate limit) */
@@ -49,7 +49,7 @@ typedef struct {
     float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
     float kp_rad_per_m;        /**< cross-track proportional gain [rad/m], >= 0; default 0.18 */
     float ki_rad_per_m_s;      /**< cross-track integral gain [rad/(m s)], >= 0; default 0.004 */
-    float kd_rad_s_per_m;      /**< cross-track derivative gain [rad s/m], >= 0; default 0.3 */
+    float kd_rad_s_per_m;      /**< cross-track derivative gain [rad s/m], >= 0; default 0.2 */
     float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
     float heading_limit_rad;   /**< limit of |beta| [rad], 0 < limit <= pi/2; default pi/3 */
     float yaw_rate_max_radps;  /**< r_max, the vehicle's yaw-rate limit [rad/s], DOCK_TOUCHDOWN_MIN_YAW_RATE_MAX_RADPS <= r_max <= DOCK_MAX_ABS_YAW_RATE_RADPS; default 0.3 */
