@@ -1,0 +1,125 @@
+// Check suite of the dock-sim command line: runs the real binary (path in argv[1], given by
+// ctest) with good and bad options and checks the exit codes and messages.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <check.h>
+
+namespace {
+
+std::string g_dock_sim;
+
+struct Result {
+    int code = -1;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+    Result r;
+    const std::string cmd = "'" + g_dock_sim + "' " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    ck_assert_msg(p != nullptr, "popen failed");
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p) != nullptr) {
+        r.output += buf;
+    }
+    const int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+}  // namespace
+
+// Usage errors: exit 2 and a message naming the problem.
+START_TEST(test_usage_errors) {
+    const struct {
+        const char* args;
+        const char* message;
+    } cases[] = {
+        {"", "--method is required"},
+        {"--bogus", "unknown option '--bogus'"},
+        {"--method", "--method: missing value"},
+        {"--method nope", "unknown method 'nope'"},
+        {"--method pgcc --level 4", "--level: must be 1, 2 or 3"},
+        {"--method pgcc --level two", "--level: 'two' is not an integer"},
+        {"--method pgcc --current 0.2", "--current: expected 2 comma-separated numbers"},
+        {"--method pgcc --current 0.2,abc", "--current: 'abc' is not a finite number"},
+        {"--method pgcc --current 0.2,-0.3,1", "expected 2 comma-separated numbers"},
+        {"--method pgcc --current nan,0", "is not a finite number"},
+        {"--method pgcc --trial -1", "--trial: must be >= 0"},
+        {"--method pgcc --trial 1.5", "--trial: '1.5' is not an integer"},
+        {"--method pgcc --start -100,0", "--start: expected 3 comma-separated numbers"},
+        {"--method pgcc --dock-speed 0", "--dock-speed: must be > 0"},
+        {"--method pgcc --time-limit -5", "--time-limit: must be > 0"},
+        {"--method pgcc --zero-wall-time=yes", "--zero-wall-time takes no value"},
+        {"--method pgcc stray", "unexpected argument 'stray'"},
+        {"--method pgcc --log", "--log: missing value"},
+    };
+    for (const auto& c : cases) {
+        const Result r = run(c.args);
+        ck_assert_msg(r.code == 2, "'%s': exit %d (want 2): %s", c.args, r.code, r.output.c_str());
+        ck_assert_msg(contains(r.output, c.message), "'%s': message '%s' missing in: %s", c.args, c.message,
+                      r.output.c_str());
+        ck_assert_msg(contains(r.output, "dock-sim: "), "'%s': no program prefix", c.args);
+    }
+}
+END_TEST
+
+// A scenario the loop refuses, or an unwritable log: exit 3.
+START_TEST(test_run_failures) {
+    Result r = run("--method pgcc --start -1,0,0");
+    ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(contains(r.output, "invalid scenario"));
+    r = run("--method pgcc --start -20,0,0 --log /nonexistent-dir/run.lcmlog");
+    ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(contains(r.output, "cannot open event log"));
+    r = run("--method pgcc --dock-speed 3");
+    ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
+}
+END_TEST
+
+START_TEST(test_help_and_run) {
+    Result r = run("--help");
+    ck_assert_int_eq(r.code, 0);
+    ck_assert(contains(r.output, "usage: dock-sim --method NAME"));
+    ck_assert(contains(r.output, "--zero-wall-time"));
+    // a short, straight Level 1 run: docks; the summary line carries the identity and outcome
+    r = run("--method=cross-track --level 1 --current 0,0 --trial 2 --start -20,0,0 --zero-wall-time");
+    ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(contains(r.output, "method=cross-track level=1 current=0.000,0.000 current_index=40 trial=2"));
+    ck_assert(contains(r.output, "outcome=docked"));
+    ck_assert(contains(r.output, "wall_time=0.0000 s"));
+    // off the protocol grid: index -1; explicit index kept
+    r = run("--method pgcc --current 0.05,0 --start -10,0,0 --time-limit 1");
+    ck_assert_int_eq(r.code, 0);
+    ck_assert(contains(r.output, "current_index=-1"));
+    ck_assert(contains(r.output, "outcome=timeout"));
+    r = run("--method pgcc --current 0.05,0 --current-index 7 --start -10,0,0 --time-limit 1");
+    ck_assert(contains(r.output, "current_index=7"));
+}
+END_TEST
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: test_cli /path/to/dock-sim\n");
+        return 2;
+    }
+    g_dock_sim = argv[1];
+    Suite* s = suite_create("dock_sim_cli");
+    TCase* tc = tcase_create("cli");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_usage_errors);
+    tcase_add_test(tc, test_run_failures);
+    tcase_add_test(tc, test_help_and_run);
+    suite_add_tcase(s, tc);
+    SRunner* sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
