@@ -176,3 +176,25 @@ def test_summary_drops_duplicates_keeping_the_last():
     assert s.duplicates == 1
     assert s.gbar[0, 0, 0, 0] == -1.0
     assert s.runs[0, 0] == 1
+
+
+def test_rim_rule_outside_the_mouth():
+    # y_e = +0.6 m (outside the 0.50 m rim), x_e = -0.7: alpha_o = -atan(6/7) = -0.7086263 rad
+    # aimed at the centre (alpha = alpha_o): e_alpha = 0, eq. 46 gives 1; the rim rule gives min(1, 0) = 0
+    ao = -math.atan(6 / 7)
+    assert float(analysis.geometric_value(-0.7, 0.6, ao)) == pytest.approx(1.0)
+    assert float(analysis.geometric_value(-0.7, 0.6, ao, mouth_radius=0.5)) == 0.0
+    # heading 0: e_alpha = +0.70862627, w1; g = 1 - 0.70862627 * 1.70862627 = 1 - 1.21077747 = -0.21077747 (kept)
+    assert float(analysis.geometric_value(-0.7, 0.6, 0.0, mouth_radius=0.5)) == pytest.approx(-0.2107774657, abs=1e-9)
+    # on the rim (|y_e| = R) counts as inside: x_e = -0.7, y_e = -0.5, alpha = alpha_o = atan(5/7) -> 1
+    assert float(analysis.geometric_value(-0.7, -0.5, math.atan(5 / 7), mouth_radius=0.5)) == pytest.approx(1.0)
+
+
+def test_summary_rim_rule_and_literal():
+    # one run aimed at the centre from y_e = 0.6 (outcome missed): rim rule g_bar = 0, literal g_bar = 1
+    msgs = [result_msg(outcome=1, mouth_y_m=0.6, mouth_heading_rad=-math.atan(6 / 7), throat_crossed=0)]
+    r = to_structured(msgs, dock.run_result_t)
+    s = summarise(r, {})
+    assert s.gbar[0, 0, 0, 0] == 0.0 and s.score[0, 0] == 0.0 and s.rim_capped == 1 and s.g_rule == "rim"
+    s = summarise(r, {}, mouth_radius=None)
+    assert s.gbar[0, 0, 0, 0] == pytest.approx(1.0) and s.score[0, 0] == pytest.approx(1.0) and s.g_rule == "literal"

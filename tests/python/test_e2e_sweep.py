@@ -59,7 +59,7 @@ def tools(*args):
 def expected_scores(results):
     """Score per method from the runs, computed here with plain loops (docs/scoring.md):
     g = 1 - w |e| (1 + |a_o|), a_o = atan2(-y, -x), e wrapped, w = 1 if sgn(y) = sgn(e) else 3.05, -1 if not
-    crossed; mean per current; trapezoid weights (1/2 at the ends of each axis); sum w max(g, 0) / sum w."""
+    crossed, min(g, 0) if |y| > 0.5 m (outside the mouth rim); mean per current; trapezoid weights (1/2 at the ends of each axis); sum w max(g, 0) / sum w."""
     sgn = lambda v: (v > 0) - (v < 0)  # noqa: E731
     w1d = [0.5, 0.5]                    # two points per axis: each is an end point
     scores = {}
@@ -76,7 +76,8 @@ def expected_scores(results):
                         ao = math.atan2(-r.mouth_y_m, -r.mouth_x_m)
                         e = (r.mouth_heading_rad - ao + math.pi) % (2 * math.pi) - math.pi
                         w = 1.0 if sgn(r.mouth_y_m) == sgn(e) else 3.05
-                        gs.append(1.0 - w * abs(e) * (1.0 + abs(ao)))
+                        g = 1.0 - w * abs(e) * (1.0 + abs(ao))
+                        gs.append(min(g, 0.0) if abs(r.mouth_y_m) > 0.5 else g)
                 assert len(gs) == TRIALS
                 wt = w1d[iu] * w1d[iv]
                 num += wt * max(sum(gs) / len(gs), 0.0)

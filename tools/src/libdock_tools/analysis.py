@@ -33,14 +33,19 @@ def entrance_terms(x_e, y_e, alpha, w1=W1, w2=W2):
     return alpha_o, e_alpha, w
 
 
-def geometric_value(x_e, y_e, alpha, crossed=None, w1=W1, w2=W2):
+def geometric_value(x_e, y_e, alpha, crossed=None, w1=W1, w2=W2, mouth_radius=None):
     """Geometric value g of eq. (46): g = 1 - w |e_alpha| (1 + |alpha_o|), angles in radians.
 
     crossed: bool array; where False (the nose never crossed the entrance plane: timeout, or
     stuck / diverged before it) g = -1. A crossing with non-finite coordinates also gives -1.
+    mouth_radius: when given, a crossing outside the rim (|y_e| > mouth_radius: the vehicle did
+    not enter) gets min(g, 0), the survey's property "g <= 0 if the AUV does not enter the DS"
+    (docs/scoring.md); None keeps the formula's value (the literal reading).
     """
     alpha_o, e_alpha, w = entrance_terms(x_e, y_e, alpha, w1, w2)
     g = 1.0 - w * np.abs(e_alpha) * (1.0 + np.abs(alpha_o))
+    if mouth_radius is not None:
+        g = np.where(np.abs(np.asarray(y_e, dtype=float)) > mouth_radius, np.minimum(g, 0.0), g)
     ok = np.isfinite(g)
     if crossed is not None:
         ok &= np.asarray(crossed).astype(bool)

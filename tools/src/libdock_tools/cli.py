@@ -26,7 +26,7 @@ def _say_notes(notes):
 
 def _summary(args):
     from .sweep import summarise_sweep
-    sw, s = summarise_sweep(args.sweep_dir)
+    sw, s = summarise_sweep(args.sweep_dir, literal_g=args.literal_g)
     _say_notes(s.notes)
     return sw, s
 
@@ -42,11 +42,14 @@ def cmd_score(args):
                 for row in tables.level_rows(s, i)]
         out["runs"] = int(s.runs.sum())
         out["expected_runs"] = int(s.expected_runs.sum())
+        out["g_rule"] = s.g_rule
+        out["rim_capped"] = s.rim_capped
         print(json.dumps(out, indent=1))
     else:
         for i in range(len(s.levels)):
             print(tables.markdown_table(s, i, with_definition=False))
         print(tables.SCORE_DEFINITION)
+        print(tables.g_rule_text(s))
         print(f"\nruns: {int(s.runs.sum())} of {int(s.expected_runs.sum())}")
     return 0
 
@@ -113,6 +116,9 @@ def build_parser():
         sp.add_argument("sweep_dir", help="sweep directory (manifest.json + results.lcmlog) or a results .lcmlog")
         if out_help:
             sp.add_argument("--out", metavar="DIR", help=out_help)
+        sp.add_argument("--literal-g", action="store_true",
+                        help="use eq. (46) as printed also for crossings outside the mouth rim "
+                             "(default: those get min(g, 0), docs/scoring.md)")
         sp.set_defaults(func=func)
         return sp
 

@@ -37,7 +37,10 @@ the entrance section (the mouth plane, x = {MOUTH_X_M:.2f} m) by the vehicle's n
 e<sub>&alpha;</sub> = wrap(&alpha; &minus; &alpha;<sub>o</sub>),
 w = w<sub>1</sub> = {W1:g} when sgn(y<sub>e</sub>) = sgn(e<sub>&alpha;</sub>), else w<sub>2</sub> = {W2:g};
 g = 1 &minus; w |e<sub>&alpha;</sub>| (1 + |&alpha;<sub>o</sub>|), angles in radians.
-A run whose nose never crossed the entrance plane (timeout, or stuck / diverged before it) has g = &minus;1.</p>
+A run whose nose never crossed the entrance plane (timeout, or stuck / diverged before it) has g = &minus;1.
+A crossing outside the mouth rim (|y<sub>e</sub>| &gt; {MOUTH_RADIUS_M:.2f} m: the vehicle did not enter) gets
+min(g, 0), so that g &le; 0 whenever the vehicle does not enter, as the survey designed g (the printed formula
+alone gives g up to 1 to a vehicle aimed at the centre from beside the rim); <code>--literal-g</code> turns this off.</p>
 <p><b>Mean map</b> g&#772;(v<sub>c</sub>): the mean of g over the trials at each current of the grid.</p>
 <p><b>Score</b>: the volume under max(g&#772;, 0) over the current grid divided by the volume of g&#772; = 1
 over the same grid. <b>Integration rule</b>: the 2-D trapezoid rule on the grid points (the exact volume
@@ -95,7 +98,8 @@ def write_report(sweep, summary, out_dir):
         f"({len(s.levels)} levels x {len(s.methods)} methods x {len(s.u)} x {len(s.v)} currents x "
         f"{s.expected_trials} trials); outcomes: "
         + ", ".join(f"{n} {int(c)}" for n, c in zip(s.count_names, counts)) + ".</p>",
-        f"<p>Duplicates dropped: {s.duplicates}; runs off the grid: {s.off_grid}.</p>",
+        f"<p>Duplicates dropped: {s.duplicates}; runs off the grid: {s.off_grid}. "
+        f"{html.escape(tables.g_rule_text(s))}</p>",
     ]
     if s.notes:
         parts.append("<ul>" + "".join(f"<li class='note'>{html.escape(n)}</li>" for n in s.notes) + "</ul>")

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import analysis
-from .constants import METHOD_IDS, OUTCOME_NAMES
+from .constants import METHOD_IDS, MOUTH_RADIUS_M, OUTCOME_NAMES
 from .logio import LogError, LogWarning, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
@@ -170,14 +170,19 @@ class Summary:
     duplicates: int = 0
     off_grid: int = 0
     notes: list = field(default_factory=list)
+    g_rule: str = "rim"          # "rim": min(g, 0) outside the mouth radius; "literal": formula only
+    rim_capped: int = 0          # runs whose positive g was set to 0 because they crossed outside the rim
 
     @property
     def count_names(self):
         return [OUTCOME_NAMES[k] for k in range(len(OUTCOME_NAMES))] + ["other"]
 
 
-def summarise(results: np.ndarray, manifest: dict | None = None) -> Summary:
-    """Mean maps, scores (docs/scoring.md) and counts per level and method, vectorised."""
+def summarise(results: np.ndarray, manifest: dict | None = None, mouth_radius=MOUTH_RADIUS_M) -> Summary:
+    """Mean maps, scores (docs/scoring.md) and counts per level and method, vectorised.
+
+    mouth_radius: crossings outside it get min(g, 0) (analysis.geometric_value); None: literal g.
+    """
     r = results
     notes = []
     if len(r) == 0:
@@ -226,7 +231,12 @@ def summarise(results: np.ndarray, manifest: dict | None = None) -> Summary:
     rk = r[keep]
     li, mi, iu, iv, ti = li[keep], mi[keep], iu[keep], iv[keep], ti[keep]
     g = analysis.geometric_value(rk["mouth_x_m"], rk["mouth_y_m"], rk["mouth_heading_rad"],
-                                 rk["mouth_crossed"] != 0)
+                                 rk["mouth_crossed"] != 0, mouth_radius=mouth_radius)
+    capped = 0
+    if mouth_radius is not None:
+        g_lit = analysis.geometric_value(rk["mouth_x_m"], rk["mouth_y_m"], rk["mouth_heading_rad"],
+                                         rk["mouth_crossed"] != 0)
+        capped = int(((np.abs(rk["mouth_y_m"]) > mouth_radius) & (g_lit > 0.0)).sum())
     cell = np.ravel_multi_index((li, mi, iu, iv), (L, M, NU, NV))
     ncell = L * M * NU * NV
     nruns = np.bincount(cell, minlength=ncell).reshape(L, M, NU, NV)
@@ -272,12 +282,13 @@ def summarise(results: np.ndarray, manifest: dict | None = None) -> Summary:
                      f"the grid asks for ({NU} x {NV} currents x {exp_trials} trials); "
                      f"missing grid points count as failures in the score")
     return Summary(levels, methods, u, v, trials, exp_trials, g, gbar, nruns, trial_maps, sc, tscores,
-                   smean, sstd, n_tm, counts, runs, expected, mean_ml, duplicates, off_grid, notes)
+                   smean, sstd, n_tm, counts, runs, expected, mean_ml, duplicates, off_grid, notes,
+                   "literal" if mouth_radius is None else "rim", capped)
 
 
-def summarise_sweep(path):
-    """load_sweep + summarise; returns (sweep, summary)."""
+def summarise_sweep(path, literal_g=False):
+    """load_sweep + summarise; returns (sweep, summary). literal_g: no rim rule for g."""
     sw = load_sweep(path)
-    s = summarise(sw.results, sw.manifest)
+    s = summarise(sw.results, sw.manifest, None if literal_g else MOUTH_RADIUS_M)
     s.notes = sw.warnings + s.notes
     return sw, s

@@ -20,7 +20,8 @@ SCORE_DEFINITION = (
     "runs counts as 0. trial mean / trial std: mean and sample standard deviation (ddof = 1) of the scores "
     "of the per-trial maps (map k holds trial k's g at every current; only complete maps are used, n maps). "
     "g = 1 - w |e_alpha| (1 + |alpha_o|), alpha_o = atan2(-y_e, -x_e), w = 1 or 3.05; g = -1 when the "
-    "entrance plane was never crossed. m_l: mean momentum lost between mouth and throat, eq. (42)."
+    "entrance plane was never crossed; a crossing outside the mouth rim (|y_e| > 0.50 m: no entry) gets "
+    "min(g, 0) unless --literal-g. m_l: mean momentum lost between mouth and throat, eq. (42)."
 )
 
 COLUMNS = ["method", "method_id", "score", "trial_mean", "trial_std", "n_maps", "runs", "expected_runs",
@@ -53,6 +54,13 @@ def _fmt(v, nd=3):
     return str(v)
 
 
+def g_rule_text(summary):
+    if summary.g_rule == "literal":
+        return "g rule: literal eq. (46), also for crossings outside the mouth rim."
+    return (f"g rule: crossings outside the mouth rim get min(g, 0); {summary.rim_capped} runs had a "
+            f"positive g set to 0 by it.")
+
+
 def markdown_table(summary, level_index, with_definition=True):
     rows = level_rows(summary, level_index)
     lvl = int(summary.levels[level_index])
@@ -66,7 +74,7 @@ def markdown_table(summary, level_index, with_definition=True):
                  str(r["diverged"]), _fmt(r["mean_m_l_Ns"], 2)]
         out.append("| " + " | ".join(cells) + " |")
     if with_definition:
-        out += ["", SCORE_DEFINITION]
+        out += ["", SCORE_DEFINITION, "", g_rule_text(summary)]
     return "\n".join(out) + "\n"
 
 
@@ -87,13 +95,14 @@ def write_tables(summary, out_dir):
     allmd = ["# Scores per level", ""]
     for i, lvl in enumerate(summary.levels):
         md = markdown_table(summary, i, with_definition=False)
-        for ext, text in (("md", md + "\n" + SCORE_DEFINITION + "\n"), ("csv", csv_table(summary, i))):
+        md_text = md + "\n" + SCORE_DEFINITION + "\n\n" + g_rule_text(summary) + "\n"
+        for ext, text in (("md", md_text), ("csv", csv_table(summary, i))):
             p = os.path.join(out_dir, f"scores_level{int(lvl)}.{ext}")
             with open(p, "w", encoding="utf-8") as fh:
                 fh.write(text)
             paths.append(p)
         allmd += [md]
-    allmd += [SCORE_DEFINITION, ""]
+    allmd += [SCORE_DEFINITION, "", g_rule_text(summary), ""]
     if summary.notes:
         allmd += ["Notes:", ""] + [f"- {n}" for n in summary.notes] + [""]
     p = os.path.join(out_dir, "scores.md")
