@@ -3,8 +3,9 @@
 #   run_fuzz.sh build <source-dir> <work-dir>
 #       compiles every libdock/src/*.c and the target with clang (14) and
 #       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all into <work-dir>/fuzz_dock_law
-#   run_fuzz.sh run <work-dir> <method-name> <seconds>
-#       one bounded run with the method forced (LIBDOCK_FUZZ_METHOD); corpus in
+#   run_fuzz.sh run <work-dir> <method-name>|any <seconds>
+#       one bounded run with the method forced (LIBDOCK_FUZZ_METHOD), or, with "any", taken from
+#       the input's first byte (the seven ids and the invalid ids 0 and 8); corpus in
 #       <work-dir>/corpus/<method>, crash artifacts in <work-dir>/artifacts/; libFuzzer's -seed is
 #       the method id, so a run starts from the same random state every time. Fails on any crash,
 #       leak, timeout or sanitizer report. Prints the number of executions.
@@ -50,7 +51,7 @@ case "$cmd" in
     seconds="$4"
     bin="$work/fuzz_dock_law"
     [ -x "$bin" ] || { echo "run_fuzz: $bin not built (run the fuzz.build test first)" >&2; exit 2; }
-    ids="pure-pursuit:1 pgcc:2 cross-track:3 fuzzy:4 touchdown:5 sideslip:6 sliding-path:7"
+    ids="pure-pursuit:1 pgcc:2 cross-track:3 fuzzy:4 touchdown:5 sideslip:6 sliding-path:7 any:8"
     seed=""
     for p in $ids; do
       [ "${p%%:*}" = "$method" ] && seed="${p##*:}"
@@ -60,7 +61,9 @@ case "$cmd" in
     mkdir -p "$corpus" "$work/artifacts"
     log="$work/fuzz-$method.log"
     set +e
-    LIBDOCK_FUZZ_METHOD="$method" \
+    forced="$method"
+    [ "$method" != "any" ] || forced=""
+    LIBDOCK_FUZZ_METHOD="$forced" \
     ASAN_OPTIONS="abort_on_error=1:detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
       "$bin" -max_total_time="$seconds" -seed="$seed" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/$method-" "$corpus" > "$log" 2>&1
