@@ -112,7 +112,12 @@ Vector6d Hydrodynamics::relative_acceleration(const Vector6d& nu_r, const Eigen:
 }
 
 Vector6d Hydrodynamics::rigid_body_wrench(const Vector6d& nu_r, const Vector6d& nu_r_dot) const {
-    return m_rb_ * nu_r_dot + rigid_coriolis(nu_r);
+    // M_RB nu_r_dot + C_RB(nu_r) nu_r without the gyroscopic w x (I w): ODE's body frame update
+    // of I_D = R I R^T supplies that part when the torque is handed over in {D} as R I w_dot.
+    Vector6d w;
+    w.head<3>() = p_.mass_kg * (nu_r_dot.head<3>() + nu_r.tail<3>().cross(nu_r.head<3>()));
+    w.tail<3>() = i_rb_.cwiseProduct(nu_r_dot.tail<3>());
+    return w;
 }
 
 }  // namespace sil

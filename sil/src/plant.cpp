@@ -81,11 +81,9 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
         throw std::invalid_argument("PlantOptions: max_contacts must be 1..64");
     }
     ode_thread_init();
-    vehicle_mass_ = vehicle.mass_kg;
     for (int i = 0; i < 3; ++i) {
         contact_scale_[i] = (vehicle.mass_kg + vehicle.added_mass[i]) / vehicle.mass_kg;
     }
-    inertia_ = Eigen::Vector3d(vehicle.inertia_kgm2[0], vehicle.inertia_kgm2[1], vehicle.inertia_kgm2[2]);
     world_ = dWorldCreate();
     dWorldSetGravity(world_, 0.0, 0.0, 0.0);  // weight and buoyancy are in Hydrodynamics::wrench
     dWorldSetERP(world_, 0.2);
@@ -202,11 +200,9 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
     // Equivalent wrench for ODE's rigid body (mass m, inertia I, gyroscopic term off), which
     // integrates m a_D = F_D and I_D w_dot_D = T_D in {D}. With a_D = R (v_dot + w x v) and
     // w_dot_D = R w_dot: F_D = R m (v_r_dot + w x v_r) (Fossen Property 8.1), T_D = R I w_dot.
-    const Eigen::Vector3d w_b = nu_r.tail<3>();
-    const Eigen::Vector3d f_b = vehicle_mass_ * (nu_r_dot.head<3>() + w_b.cross(nu_r.head<3>()));
-    const Eigen::Vector3d t_b = inertia_.cwiseProduct(nu_r_dot.tail<3>());
-    const Eigen::Vector3d f = R * f_b;
-    const Eigen::Vector3d t = R * t_b;
+    const Vector6d tau_ode = hydro_.rigid_body_wrench(nu_r, nu_r_dot);
+    const Eigen::Vector3d f = R * tau_ode.head<3>();
+    const Eigen::Vector3d t = R * tau_ode.tail<3>();
     dBodyAddForce(body_, f[0], f[1], f[2]);
     dBodyAddTorque(body_, t[0], t[1], t[2]);
 

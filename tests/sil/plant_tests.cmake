@@ -2,3 +2,4 @@
 sil_add_check_test(test_thrusters ${CMAKE_CURRENT_SOURCE_DIR}/test_thrusters.cpp)
 sil_add_check_test(test_hydrodynamics ${CMAKE_CURRENT_SOURCE_DIR}/test_hydrodynamics.cpp)
 sil_add_check_test(test_plant ${CMAKE_CURRENT_SOURCE_DIR}/test_plant.cpp)
+sil_add_check_test(test_station ${CMAKE_CURRENT_SOURCE_DIR}/test_station.cpp)

@@ -175,6 +175,17 @@ START_TEST(test_rigid_coriolis) {
     ck_assert_double_eq_tol(c[1], 26.0, 1e-9);
     ck_assert_double_eq_tol(c[0], 0.0, 1e-12);
     ck_assert_double_eq_tol(c.tail<3>().norm(), 0.0, 1e-12);  // w parallel to I w
+    // The ODE hand-off of zero relative acceleration on that turn: the centripetal force
+    // m w x v = 26 N along body y keeps the rigid body on the circle, no torque.
+    const Vector6d w = h.rigid_body_wrench(nu, Vector6d::Zero());
+    ck_assert_double_eq_tol(w[1], 26.0, 1e-9);
+    ck_assert_double_eq_tol(w[0], 0.0, 1e-12);
+    ck_assert_double_eq_tol(w.tail<3>().norm(), 0.0, 1e-12);
+    // Spinning about an oblique axis: the hand-off torque holds no gyroscopic term (ODE's frame
+    // update supplies it), so zero acceleration gives zero torque.
+    Vector6d spin = Vector6d::Zero();
+    spin << 0.0, 0.0, 0.0, 1.0, 0.5, 0.2;
+    ck_assert_double_eq_tol(h.rigid_body_wrench(spin, Vector6d::Zero()).norm(), 0.0, 1e-12);
 }
 END_TEST
 

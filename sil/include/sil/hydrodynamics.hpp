@@ -33,9 +33,10 @@ public:
     Vector6d relative_acceleration(const Vector6d& nu_r, const Eigen::Matrix3d& R_db,
                                    const Vector6d& tau_ext) const;
 
-    /// The wrench to put on a rigid body of mass M_RB (ODE, which adds the gyroscopic term
-    /// w x I w itself) so that it accelerates as the full model says:
-    ///   M_RB nu_r_dot + C_RB(nu_r) nu_r   (body frame, about the CG).
+    /// The wrench (body frame, about the CG) to put on an ODE body of mass m and inertia I with
+    /// ODE's gyroscopic term OFF (dBodySetGyroscopicMode(b, 0)), so that it accelerates as the
+    /// full model says: [m (v_r_dot + w x v_r); I w_dot]. ODE then integrates m a_D = R f and
+    /// I_D w_dot_D = R t, i.e. exactly nu_dot of the model (Fossen Property 8.1 for the current).
     Vector6d rigid_body_wrench(const Vector6d& nu_r, const Vector6d& nu_r_dot) const;
 
     /// C_RB(nu) nu = [m w x v; w x (I w)].

@@ -117,9 +117,7 @@ private:
     std::array<dContact, 64> contacts_{};
     std::array<dJointFeedback, 64> feedback_{};
     Eigen::Vector3d current_d_ = Eigen::Vector3d::Zero();
-    double vehicle_mass_ = 0.0;
     Eigen::Vector3d contact_scale_ = Eigen::Vector3d::Ones();  // (m + A_i) / m, body axes
-    Eigen::Vector3d inertia_ = Eigen::Vector3d::Zero();
     double near_lo_[3] = {0, 0, 0};
     double near_hi_[3] = {0, 0, 0};
     bool has_reset_ = false;

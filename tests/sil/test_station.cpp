@@ -1,0 +1,195 @@
+// Check suite of the funnel station's collision geometry (sil/station.hpp): the profile, a
+// closed and outward-oriented trimesh of the expected volume, and ODE contacts against a
+// capsule hull: free in the tube, touching the cone with normals out of the wall.
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+#include "sil/plant.hpp"
+#include "sil/station.hpp"
+
+// check.h last: it defines a macro named fail that clashes with std::basic_ios::fail.
+#include <check.h>
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+START_TEST(test_profile_points) {
+    const sil::StationParams p;  // defaults: R 0.50 at -0.70, r 0.16, tube 1.60, wall 0.03, end stop
+    const std::vector<std::array<double, 2>> prof = sil::station_profile(p);
+    const double expect[][2] = {{-0.70, 0.50}, {0.0, 0.16}, {1.60, 0.16}, {1.60, 0.0},
+                                {1.63, 0.0},   {1.63, 0.19}, {0.0, 0.19}, {-0.70, 0.53}};
+    ck_assert_uint_eq(prof.size(), 8);
+    for (int i = 0; i < 8; ++i) {
+        ck_assert_double_eq_tol(prof[i][0], expect[i][0], 1e-12);
+        ck_assert_double_eq_tol(prof[i][1], expect[i][1], 1e-12);
+    }
+    sil::StationParams open = p;
+    open.end_stop = false;
+    ck_assert_uint_eq(sil::station_profile(open).size(), 6);
+}
+END_TEST
+
+struct World {
+    World() {
+        sil::ode_thread_init();
+        space = dSimpleSpaceCreate(nullptr);
+        dSpaceSetCleanup(space, 0);
+    }
+    ~World() { dSpaceDestroy(space); }
+    dSpaceID space;
+};
+
+START_TEST(test_mesh_closed_and_outward) {
+    World w;
+    const sil::StationParams p;
+    sil::StationGeometry g(p, w.space);
+    // Triangles per facet column: 5 profile edges off the axis x 2 + 2 edges touching it x 1 = 12;
+    // the edge along the axis (end plate thickness) gives none: 48 * 12 = 576.
+    ck_assert_int_eq(g.triangle_count(), 576);
+    // Signed volume by the divergence theorem (sum of det(v0, v1, v2) / 6): positive when the
+    // normals point out of the solid. Expected: the wall of revolution, by hand,
+    //   tube shell  pi (0.19^2 - 0.16^2) 1.6            = 0.0527788
+    //   end plate   pi 0.19^2 0.03                      = 0.0034023
+    //   cone shell  pi 0.7 / 3 [(0.53^2 + 0.53*0.19 + 0.19^2) - (0.5^2 + 0.5*0.16 + 0.16^2)]
+    //             = 0.7330383 * (0.4177 - 0.3556)        = 0.0455217
+    //   sum 0.1017028 m^3; a regular 48-gon of circumradius r has area r^2 * 48/(2 pi) sin(2 pi/48)
+    //   = 0.9971452 pi r^2, so the faceted solid holds 0.1014125 m^3.
+    dTriMeshDataID data = dGeomTriMeshGetTriMeshDataID(g.geom());
+    (void)data;
+    double vol = 0.0;
+    for (int i = 0; i < g.triangle_count(); ++i) {
+        dVector3 a, b, c;
+        dGeomTriMeshGetTriangle(g.geom(), i, &a, &b, &c);
+        vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    }
+    ck_assert_double_eq_tol(vol, 0.1014125, 2e-6);
+    // Bounds.
+    const std::array<double, 6>& bb = g.bounds();
+    ck_assert_double_eq_tol(bb[0], -0.70, 1e-12);
+    ck_assert_double_eq_tol(bb[3], 1.63, 1e-12);
+    ck_assert_double_eq_tol(bb[4], 0.53, 1e-12);
+    ck_assert_double_eq_tol(bb[1], -0.53, 1e-12);
+}
+END_TEST
+
+// Capsule of the hull (radius 0.115, length 1.6 overall) along +x at (x, y, z).
+dGeomID hull_at(dSpaceID space, double x, double y, double z, double yaw) {
+    dGeomID c = dCreateCapsule(space, 0.115, 1.6 - 0.23);
+    dMatrix3 ry, rz, r;
+    dRFromAxisAndAngle(ry, 0.0, 1.0, 0.0, 0.5 * kPi);
+    dRFromAxisAndAngle(rz, 0.0, 0.0, 1.0, yaw);
+    dMultiply0(r, rz, ry, 3, 3, 3);
+    dGeomSetRotation(c, r);
+    dGeomSetPosition(c, x, y, z);
+    return c;
+}
+
+START_TEST(test_contacts) {
+    World w;
+    sil::StationGeometry g(sil::StationParams{}, w.space);
+    dContactGeom cg[16];
+    // Centred in the tube (hull r 0.115 < tube r 0.16, nose at 1.55 < end plate 1.60): free.
+    dGeomID h = hull_at(w.space, 0.75, 0.0, 0.0, 0.0);
+    ck_assert_int_eq(dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom)), 0);
+    // Far in front of the mouth: free.
+    dGeomSetPosition(h, -3.0, 0.0, 0.0);
+    ck_assert_int_eq(dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom)), 0);
+    // In the tube pressed 1 cm into its top (CG z = -0.055: hull top at -0.17, wall at -0.16):
+    // contacts whose normal pushes the hull down (+z) and deep about 1 cm.
+    dGeomSetPosition(h, 0.75, 0.0, -0.055);
+    int n = dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom));
+    ck_assert_int_gt(n, 0);
+    // Facets within acos((0.16 - 0.115) / 0.055) = 35 deg of the top overlap the hull, so every
+    // normal lies within 35 deg of the vertical (|n_z| >= cos 35 deg = 0.819), all on one side,
+    // and the deepest is about 1 cm (the facet right above the hull).
+    const double nz = cg[0].normal[2];
+    double deepest = 0.0;
+    for (int i = 0; i < n; ++i) {
+        ck_assert_double_ge(std::fabs(cg[i].normal[2]), 0.81);
+        ck_assert(cg[i].normal[2] * nz > 0.0);
+        ck_assert_double_le(cg[i].depth, 0.0105);
+        deepest = std::fmax(deepest, cg[i].depth);
+    }
+    ck_assert_double_eq_tol(deepest, 0.01, 0.001);
+    // Nose cap 2 cm into the cone wall half way down the cone, off-axis towards +y: one normal is
+    // the cone's inner normal (towards the axis and back towards the mouth), with the sign
+    // convention found in the tube.
+    dGeomDestroy(h);
+    // Inner cone at x = -0.35: radius 0.33; normal direction (-0.34, -0.70 radial)/|.| = (-0.437, -0.899).
+    const double nx = -0.34 / std::hypot(0.34, 0.7), nr = -0.7 / std::hypot(0.34, 0.7);
+    // The nose cap's centre lies 0.115 - 0.02 = 0.095 m off the wall point (-0.35, 0.33) along
+    // the inner normal.
+    const double px = -0.35 + 0.095 * nx, py = 0.33 + 0.095 * nr;
+    h = hull_at(w.space, px - 0.685, py, 0.0, 0.0);
+    n = dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom));
+    ck_assert_int_gt(n, 0);
+    double best = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double s = nz > 0.0 ? 1.0 : -1.0;  // the tube case fixes which way the normals point
+        // In the tube the hull sat at -z and the wall pushed it towards +z: s * normal is the
+        // direction from the wall into the hull. For the cone, that is the cone's inner normal.
+        const double dot = s * (cg[i].normal[0] * nx + cg[i].normal[1] * nr);
+        best = std::fmax(best, dot);
+    }
+    ck_assert_double_ge(best, 0.95);
+    dGeomDestroy(h);
+}
+END_TEST
+
+START_TEST(test_bad_params) {
+    const struct {
+        const char* what;
+        void (*spoil)(sil::StationParams&);
+    } cases[] = {
+        {"throat wider than mouth", [](sil::StationParams& p) { p.throat_radius_m = 0.6; }},
+        {"mouth behind the centre", [](sil::StationParams& p) { p.mouth_x_m = 0.1; }},
+        {"zero wall", [](sil::StationParams& p) { p.wall_thickness_m = 0.0; }},
+        {"few segments", [](sil::StationParams& p) { p.segments = 4; }},
+        {"negative friction", [](sil::StationParams& p) { p.friction_mu = -0.1; }},
+        {"bounce above 1", [](sil::StationParams& p) { p.bounce = 1.5; }},
+        {"zero erp", [](sil::StationParams& p) { p.soft_erp = 0.0; }},
+        {"NaN tube", [](sil::StationParams& p) { p.tube_length_m = std::nan(""); }},
+    };
+    for (const auto& c : cases) {
+        sil::StationParams p;
+        c.spoil(p);
+        bool thrown = false;
+        try {
+            sil::validate(p);
+        } catch (const std::invalid_argument&) {
+            thrown = true;
+        }
+        ck_assert_msg(thrown, "validate accepted: %s", c.what);
+    }
+}
+END_TEST
+
+Suite* station_suite() {
+    Suite* s = suite_create("station");
+    TCase* tc = tcase_create("geometry");
+    tcase_add_test(tc, test_profile_points);
+    tcase_add_test(tc, test_mesh_closed_and_outward);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("contacts");
+    tcase_add_test(tc, test_contacts);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("errors");
+    tcase_add_test(tc, test_bad_params);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+}  // namespace
+
+int main() {
+    SRunner* sr = srunner_create(station_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
