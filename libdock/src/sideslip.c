@@ -235,6 +235,7 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
         float surge = u_dock;
         float u_pid = 0.0f;
         int32_t mode = s.mode;
+        int computed = 0; /* 1 when this step's output is already computed */
 
         ss_pid_params(params, &pid);
         if (mode == (int32_t)DOCK_MODE_UNINIT) {
@@ -254,6 +255,7 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
         if (mode == (int32_t)DOCK_MODE_SS_CROSS_TRACK) {
             st = dock_pid_step(&s.pid, &pid, y, params->dt_s, &u_pid, &flags);
             heading = -u_pid;
+            computed = 1;
             if (st == DOCK_OK) {
                 const float rate = (s.has_output != 0u)
                                        ? (fabsf(heading - s.last_heading_ref_rad) / params->dt_s)
@@ -276,28 +278,34 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
             }
         } else if (mode == (int32_t)DOCK_MODE_SS_SLIDE_OUT) {
             const float wrong_way = (s.offset_y_m > 0.0f) ? -y : y; /* > 0: away from the offset side */
-            /* Zero error keeps the integral (the crab angle) and makes the next error difference
-             * start from 0 at change point 2, where e = y - y_off is about 0. */
-            st = dock_pid_step(&s.pid, &pid, 0.0f, params->dt_s, &u_pid, NULL);
-            heading = s.beta_hold_rad;
             s.settle_timer_s += params->dt_s;
-            surge = params->slide_surge_gain * u_dock;
-            if (surge > params->surge_max_mps) {
-                surge = params->surge_max_mps;
-                flags |= DOCK_FLAG_OUTPUT_SATURATED;
-            }
             if (ss_offset_reached(y, s.offset_y_m) || (wrong_way > params->settle_cross_track_m) ||
-                (s.settle_timer_s >= params->slide_max_time_s)) {
-                /* Change point 2 (or abort): follow the offset path from the next step on. */
+                (s.settle_timer_s > params->slide_max_time_s)) {
+                /* Change point 2 (or abort): this step already follows the offset path. */
                 mode = (int32_t)DOCK_MODE_SS_PARALLEL;
+            } else {
+                /* Zero error keeps the integral (the crab angle) and makes the next error
+                 * difference start from 0 at change point 2, where e = y - y_off is about 0. */
+                st = dock_pid_step(&s.pid, &pid, 0.0f, params->dt_s, &u_pid, NULL);
+                heading = s.beta_hold_rad;
+                computed = 1;
+                surge = params->slide_surge_gain * u_dock;
+                if (surge > params->surge_max_mps) {
+                    surge = params->surge_max_mps;
+                    flags |= DOCK_FLAG_OUTPUT_SATURATED;
+                }
             }
+        } else {
+            /* PARALLEL or FINAL: handled below */
+        }
+        if (computed != 0) {
+            /* CROSS_TRACK or SLIDE_OUT output computed above (its phase may end at this step) */
         } else if (mode == (int32_t)DOCK_MODE_SS_PARALLEL) {
             st = dock_pid_step(&s.pid, &pid, y - s.offset_y_m, params->dt_s, &u_pid, &flags);
             heading = -u_pid;
         } else {
             heading = ss_final_heading(params, &s, x, y);
         }
-
         if (st == DOCK_OK) {
             st = dock_angle_wrap(heading, &heading);
         }

@@ -1,0 +1,623 @@
+/* Check suite of the sideslip docking law (sideslip.h, survey eqs. 13-21). Golden values derived
+ * by hand from the default parameters (arithmetic in the comments). */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "libdock/dock_common.h"
+#include "libdock/sideslip.h"
+
+static dock_input_t mk(float x, float y)
+{
+    dock_input_t in;
+    in.x_m = x;
+    in.y_m = y;
+    in.heading_rad = 0.0f;
+    in.vel_x_mps = 1.0f;
+    in.vel_y_mps = 0.0f;
+    in.yaw_rate_radps = 0.0f;
+    in.current_x_mps = 0.0f;
+    in.current_y_mps = 0.0f;
+    in.dock_speed_mps = 1.0f;
+    return in;
+}
+
+static void init_default(dock_sideslip_state_t *s, dock_sideslip_params_t *p)
+{
+    ck_assert_int_eq(dock_sideslip_default_params(p), DOCK_OK);
+    ck_assert_int_eq(dock_sideslip_init(s, p), DOCK_OK);
+}
+
+/* Steps with the same input until the mode changes; returns the number of steps taken (the
+ * changing step included), or -1 after max_steps. */
+static int steps_until_mode_change(dock_sideslip_state_t *s, const dock_sideslip_params_t *p,
+                                   const dock_input_t *in, int max_steps, dock_output_t *out)
+{
+    int k;
+    int32_t m0 = s->mode;
+    for (k = 1; k <= max_steps; ++k) {
+        ck_assert_int_eq(dock_sideslip_step(s, p, in, out), DOCK_OK);
+        if ((k > 1 || m0 != DOCK_MODE_UNINIT) && (out->flags & DOCK_FLAG_MODE_CHANGED) != 0u) {
+            return k;
+        }
+        m0 = s->mode;
+    }
+    return -1;
+}
+
+/* ---- parameters ------------------------------------------------------------------------- */
+
+typedef struct {
+    const char *what;
+    int field;
+    dock_status_t expect;
+} param_case_t;
+
+static void apply_change(dock_sideslip_params_t *p, int field)
+{
+    switch (field) {
+    case 1: p->dt_s = 0.0f; break;
+    case 2: p->dt_s = INFINITY; break;
+    case 3: p->kp_rad_per_m = -0.1f; break;
+    case 4: p->ki_rad_per_m_s = -0.001f; break;
+    case 5: p->kd_rad_s_per_m = NAN; break;
+    case 6: p->integral_limit_rad = -1.0f; break;
+    case 7: p->heading_limit_rad = 0.0f; break;
+    case 8: p->heading_limit_rad = 1.6f; break;
+    case 9: p->settle_cross_track_m = 0.0f; break;
+    case 10: p->settle_lateral_speed_mps = 0.0f; break;
+    case 11: p->settle_rate_radps = -1.0f; break;
+    case 12: p->settle_time_s = -1.0f; break;
+    case 13: p->offset_gain = -0.5f; break;
+    case 14: p->offset_max_m = -1.0f; break;
+    case 15: p->slide_surge_gain = 0.9f; break;
+    case 16: p->slide_max_time_s = 0.0f; break;
+    case 17: p->surge_max_mps = 0.0f; break;
+    case 18: p->final_distance_m = 0.0f; break;
+    case 19: p->lateral_floor_m = 0.0f; break;
+    case 20: p->offset_gain = NAN; break;
+    case 21: p->final_distance_m = INFINITY; break;
+    case 22: p->settle_time_s = 0.0f; break; /* allowed: settle at once */
+    default: break;
+    }
+}
+
+static const param_case_t PARAMS[] = {
+    {"defaults", 0, DOCK_OK},
+    {"dt zero", 1, DOCK_E_PARAM_RANGE},
+    {"dt Inf", 2, DOCK_E_PARAM_NONFINITE},
+    {"kp negative", 3, DOCK_E_PARAM_RANGE},
+    {"ki negative", 4, DOCK_E_PARAM_RANGE},
+    {"kd NaN", 5, DOCK_E_PARAM_NONFINITE},
+    {"integral limit negative", 6, DOCK_E_PARAM_RANGE},
+    {"heading limit zero", 7, DOCK_E_PARAM_RANGE},
+    {"heading limit above pi/2", 8, DOCK_E_PARAM_RANGE},
+    {"settle band zero", 9, DOCK_E_PARAM_RANGE},
+    {"settle lateral speed zero", 10, DOCK_E_PARAM_RANGE},
+    {"settle rate negative", 11, DOCK_E_PARAM_RANGE},
+    {"settle time negative", 12, DOCK_E_PARAM_RANGE},
+    {"offset gain negative", 13, DOCK_E_PARAM_RANGE},
+    {"offset max negative", 14, DOCK_E_PARAM_RANGE},
+    {"slide surge gain below 1", 15, DOCK_E_PARAM_RANGE},
+    {"slide max time zero", 16, DOCK_E_PARAM_RANGE},
+    {"surge max zero", 17, DOCK_E_PARAM_RANGE},
+    {"final distance zero", 18, DOCK_E_PARAM_RANGE},
+    {"lateral floor zero", 19, DOCK_E_PARAM_RANGE},
+    {"offset gain NaN", 20, DOCK_E_PARAM_NONFINITE},
+    {"final distance Inf", 21, DOCK_E_PARAM_NONFINITE},
+    {"settle time zero is valid", 22, DOCK_OK},
+};
+
+START_TEST(validate_table)
+{
+    const param_case_t *c = &PARAMS[_i];
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    ck_assert_int_eq(dock_sideslip_default_params(&p), DOCK_OK);
+    apply_change(&p, c->field);
+    ck_assert_msg(dock_sideslip_validate(&p) == c->expect, "%s", c->what);
+    memset(&s, 0, sizeof(s));
+    s.init_marker = DOCK_SIDESLIP_INIT_MARKER;
+    ck_assert_msg(dock_sideslip_init(&s, &p) == c->expect, "%s (init)", c->what);
+    ck_assert_msg((s.init_marker == DOCK_SIDESLIP_INIT_MARKER) == (c->expect == DOCK_OK), "%s: marker", c->what);
+}
+END_TEST
+
+START_TEST(null_and_state)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-100.0f, 1.0f);
+    dock_output_t out;
+    in.heading_rad = -0.25f;
+    ck_assert_int_eq(dock_sideslip_default_params(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_validate(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_reset(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_default_params(&p), DOCK_OK);
+    ck_assert_int_eq(dock_sideslip_init(NULL, &p), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_init(&s, NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_E_STATE); /* init failed above */
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.25f, 1e-6f);
+    ck_assert_float_eq(out.surge_ref_mps, 0.0f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_int_eq(out.mode, DOCK_MODE_UNINIT);
+    init_default(&s, &p);
+    ck_assert_int_eq(dock_sideslip_step(NULL, &p, &in, &out), DOCK_E_NULL);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_int_eq(dock_sideslip_step(&s, NULL, &in, &out), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, NULL, &out), DOCK_E_NULL);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, NULL), DOCK_E_NULL);
+    ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+    ck_assert_int_eq(s.has_output, 0);
+}
+END_TEST
+
+/* ---- cross-track phase and change point 1 ------------------------------------------------ */
+
+START_TEST(cross_track_values)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-200.0f, 2.0f);
+    dock_output_t out;
+    init_default(&s, &p);
+    /* e = 2: P = 0.18*2 = 0.36; I = 2*0.1 = 0.2, ki*I = 0.004*0.2 = 0.0008; D = 0 (first step);
+     * psi_d = -(0.36 + 0.0008) = -0.3608 */
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.3608f, 1e-6f);
+    ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_CROSS_TRACK);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+    /* same e: I = 0.4 -> 0.0016, D = 0.3*(2-2)/0.1 = 0: psi_d = -0.3616, no mode change */
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.3616f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    float y;
+    float vel_y;
+    float y_step;   /* y ramps by this per step (heading-rate condition) */
+    int settles;    /* 1: change point 1 within 110 steps */
+} settle_case_t;
+
+/* On the line with the crab steady: the timer runs from step 2 (step 1 has no previous beta) and
+ * reaches 10 s after 100 increments of 0.1 s: the change at step 101 (one later with float
+ * rounding, one more when the derivative term starts at step 2 and resets the timer). */
+static const settle_case_t SETTLE[] = {
+    {"on the line, steady", 0.0f, 0.0f, 0.0f, 1},
+    {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1},
+    {"|e| = 0.55 > 0.5", 0.55f, 0.0f, 0.0f, 0},
+    {"lateral speed 0.019 <= 0.02", 0.0f, 0.019f, 0.0f, 1},
+    {"lateral speed -0.021 > 0.02", 0.0f, -0.021f, 0.0f, 0},
+    /* y ramps 0.001 m/step: d beta/dt = kp*0.001/0.1 + ki*|y| <= 0.0018 + 0.0004 < 0.005 */
+    {"beta rate 0.0022 rad/s", -0.05f, 0.0f, 0.001f, 1},
+    /* y ramps 0.004 m/step: d beta/dt >= kp*0.004/0.1 = 0.0072 > 0.005 */
+    {"beta rate 0.0072 rad/s", -0.2f, 0.0f, 0.004f, 0},
+};
+
+START_TEST(change_point_1)
+{
+    const settle_case_t *c = &SETTLE[_i];
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_output_t out;
+    int k;
+    int changed_at = -1;
+    init_default(&s, &p);
+    for (k = 1; (k <= 110) && (changed_at < 0); ++k) {
+        dock_input_t in = mk(-250.0f, c->y + c->y_step * (float)k);
+        in.vel_y_mps = c->vel_y;
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        if ((k > 1) && ((out.flags & DOCK_FLAG_MODE_CHANGED) != 0u)) {
+            changed_at = k;
+        }
+    }
+    if (c->settles) {
+        ck_assert_msg(changed_at >= 101 && changed_at <= 103, "%s: changed at %d", c->what, changed_at);
+        /* no current: y_off = 0, the slide-out is skipped */
+        ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
+        ck_assert_float_eq(s.offset_y_m, 0.0f);
+    } else {
+        ck_assert_msg(changed_at < 0, "%s: changed at %d", c->what, changed_at);
+        ck_assert_int_eq(s.mode, DOCK_MODE_SS_CROSS_TRACK);
+    }
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    float v_c;
+    float u_dock;
+    float offset;
+    int32_t mode;
+} offset_case_t;
+
+/* y_off = -sgn(v_c) min(25, 0.8 |v_c| 20 / u_dock) */
+static const offset_case_t OFFSETS[] = {
+    {"v_c 0.3, u 1: -0.8*0.3*20 = -4.8", 0.3f, 1.0f, -4.8f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c -0.3, u 1: +4.8", -0.3f, 1.0f, 4.8f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.1, u 0.3: -0.8*0.1*20/0.3 = -5.3333", 0.1f, 0.3f, -5.333333f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.57, u 0.3: 30.4 capped at 25", 0.57f, 0.3f, -25.0f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.001, u 1: -0.016 (continuous at 0)", 0.001f, 1.0f, -0.016f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0: no offset, straight to the parallel phase", 0.0f, 1.0f, 0.0f, DOCK_MODE_SS_PARALLEL},
+};
+
+START_TEST(offset_plan)
+{
+    const offset_case_t *c = &OFFSETS[_i];
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-250.0f, 0.0f);
+    dock_output_t out;
+    int k;
+    init_default(&s, &p);
+    in.current_y_mps = c->v_c;
+    in.dock_speed_mps = c->u_dock;
+    k = steps_until_mode_change(&s, &p, &in, 200, &out);
+    ck_assert_msg(k > 0, "%s: no change point 1", c->what);
+    ck_assert_msg(fabsf(s.offset_y_m - c->offset) < 1e-4f, "%s: y_off %f", c->what, (double)s.offset_y_m);
+    ck_assert_int_eq(out.mode, c->mode);
+}
+END_TEST
+
+/* ---- slide-out and change point 2 ---------------------------------------------------------- */
+
+/* Brings a state to the slide-out with v_c = 0.3 (y_off = -4.8) and beta_1 = 0. */
+static void to_slide_out(dock_sideslip_state_t *s, dock_sideslip_params_t *p)
+{
+    dock_input_t in = mk(-250.0f, 0.0f);
+    dock_output_t out;
+    init_default(s, p);
+    in.current_y_mps = 0.3f;
+    ck_assert_int_gt(steps_until_mode_change(s, p, &in, 200, &out), 0);
+    ck_assert_int_eq(s->mode, DOCK_MODE_SS_SLIDE_OUT);
+    ck_assert_float_eq(s->beta_hold_rad, 0.0f);
+}
+
+START_TEST(slide_out_holds_beta_and_speeds_up)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-240.0f, -1.0f);
+    dock_output_t out;
+    to_slide_out(&s, &p);
+    in.current_y_mps = 0.3f;
+    /* a cross-track PID would give +0.18 here; the slide-out holds beta_1 = 0 */
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    ck_assert_float_eq_tol(out.surge_ref_mps, 1.5f, 1e-6f);            /* 1.5 * 1.0 = 1.5 = max */
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, 0u);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_SLIDE_OUT);
+    in.dock_speed_mps = 0.3f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.surge_ref_mps, 0.45f, 1e-6f);           /* 1.5 * 0.3 */
+    in.dock_speed_mps = 1.2f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq(out.surge_ref_mps, 1.5f);                       /* 1.8 clamped */
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, DOCK_FLAG_OUTPUT_SATURATED);
+}
+END_TEST
+
+typedef struct {
+    const char *what;
+    float y;
+    int32_t mode;
+} cp2_case_t;
+
+static const cp2_case_t CP2[] = {
+    {"y -4.79: not yet at y_off -4.8", -4.79f, DOCK_MODE_SS_SLIDE_OUT},
+    {"y -4.81: past y_off", -4.81f, DOCK_MODE_SS_PARALLEL},
+    {"y +0.49: wrong way, inside the settle band", 0.49f, DOCK_MODE_SS_SLIDE_OUT},
+    {"y +0.51: wrong way beyond 0.5 m: abort", 0.51f, DOCK_MODE_SS_PARALLEL},
+};
+
+START_TEST(change_point_2)
+{
+    const cp2_case_t *c = &CP2[_i];
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-240.0f, c->y);
+    dock_output_t out;
+    to_slide_out(&s, &p);
+    in.current_y_mps = 0.3f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_msg(out.mode == c->mode, "%s: mode %d", c->what, (int)out.mode);
+    if (c->mode == DOCK_MODE_SS_PARALLEL) {
+        ck_assert_uint_eq(out.flags & DOCK_FLAG_MODE_CHANGED, DOCK_FLAG_MODE_CHANGED);
+        ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+    }
+}
+END_TEST
+
+/* At change point 2 the PID continues from zero error (slide-out steps): no derivative kick.
+ * e = -4.81 - (-4.8) = -0.01: P = 0.18*(-0.01) = -0.0018; I = -0.01*0.1 = -0.001, ki*I = -4e-6;
+ * D = 0.3*(-0.01 - 0)/0.1 = -0.03; u = -0.031804; psi_d = +0.031804. */
+START_TEST(parallel_after_change_point_2)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-240.0f, -4.81f);
+    dock_output_t out;
+    to_slide_out(&s, &p);
+    in.current_y_mps = 0.3f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
+    ck_assert_float_eq_tol(out.heading_ref_rad, 0.031804f, 1e-5f);
+}
+END_TEST
+
+START_TEST(slide_out_timeout)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-240.0f, -1.0f);
+    dock_output_t out;
+    int k;
+    to_slide_out(&s, &p);
+    in.current_y_mps = 0.3f;
+    k = steps_until_mode_change(&s, &p, &in, 1300, &out);
+    /* 120 s / 0.1 s = 1200 slide-out steps; the timer must exceed 120 s: step 1201 (+-1 for float
+     * accumulation) */
+    ck_assert_msg(k >= 1200 && k <= 1202, "changed at %d", k);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
+}
+END_TEST
+
+/* ---- final manoeuvre --------------------------------------------------------------------- */
+
+START_TEST(final_end_points_and_midpoint)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-200.0f, 2.0f);
+    dock_output_t out;
+    init_default(&s, &p);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK); /* psi_d = -0.3608 */
+    /* change point 3 at d = 20 <= 20: beta_0 = -0.3608, psi_d = beta_0 (w1 = w2 = w3 = 1) */
+    in = mk(-20.0f, -3.0f);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_FINAL);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_MODE_CHANGED, DOCK_FLAG_MODE_CHANGED);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.3608f, 1e-6f);
+    ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+    /* half way, (-10, -1.5): e_x = 10, e_y = 1.5, rho = rho0/2, so w1 = w2 = w3 = 0.5;
+     * chi_s = atan2(1.5, 10) = 0.148890; alpha = 0.5*0.148890 = 0.074445;
+     * gamma = 0.5*(-0.3608) = -0.1804; psi_d = 0.5*0.074445 + 0.5*(-0.1804) = -0.052978 */
+    in = mk(-10.0f, -1.5f);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.052978f, 1e-5f);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_MODE_CHANGED, 0u);
+    /* rho -> 0: psi_d -> psi_D = 0 */
+    in = mk(-0.001f, 0.0002f);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_msg(fabsf(out.heading_ref_rad) < 1e-4f, "psi_d %f near the station", (double)out.heading_ref_rad);
+    in = mk(0.0f, 0.0f);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_PAST_STATION, DOCK_FLAG_PAST_STATION);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_FINAL); /* the phase does not go back */
+}
+END_TEST
+
+/* Continuous in between: along a curved track from the start point to the station the heading
+ * reference never jumps (|change| < 0.01 rad between points 1 cm apart). */
+START_TEST(final_continuous)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-200.0f, 2.0f);
+    dock_output_t out;
+    float prev;
+    int k;
+    init_default(&s, &p);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    prev = out.heading_ref_rad;
+    for (k = 0; k <= 2000; ++k) {
+        const float t = (float)k / 2000.0f;                       /* 0 .. 1 */
+        const float x = -20.0f * (1.0f - t);
+        const float y = -3.0f * (1.0f - t) * (1.0f - t) + 0.5f * t * (1.0f - t);
+        in = mk(x, y);
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert(isfinite(out.heading_ref_rad));
+        ck_assert_msg(fabsf(out.heading_ref_rad - prev) < 0.01f, "jump at t=%f: %f -> %f", (double)t,
+                      (double)prev, (double)out.heading_ref_rad);
+        prev = out.heading_ref_rad;
+    }
+    ck_assert_msg(fabsf(prev) < 1e-3f, "end %f", (double)prev);
+}
+END_TEST
+
+/* Change point 3 is reached from any phase; starting inside 20 m with no previous output gives
+ * beta_0 = psi_D = 0. From the slide-out, beta_0 = beta_1. */
+START_TEST(final_from_other_phases)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-15.0f, 1.0f);
+    dock_output_t out;
+    init_default(&s, &p);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_FINAL);
+    ck_assert_float_eq(out.heading_ref_rad, 0.0f);
+    to_slide_out(&s, &p);
+    in = mk(-19.0f, -2.0f);
+    in.current_y_mps = 0.3f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_FINAL);
+    ck_assert_float_eq(s.beta0_rad, 0.0f);
+    ck_assert_float_eq(out.surge_ref_mps, 1.0f);
+}
+END_TEST
+
+/* ---- bad input ---------------------------------------------------------------------------- */
+
+typedef struct {
+    const char *what;
+    int field;
+    dock_status_t expect;
+} bad_case_t;
+
+static const bad_case_t BAD[] = {
+    {"x NaN", 0, DOCK_E_INPUT_NONFINITE},
+    {"vel_y Inf", 1, DOCK_E_INPUT_NONFINITE},
+    {"u_dock zero", 2, DOCK_E_INPUT_RANGE},
+    {"y out of range", 3, DOCK_E_INPUT_RANGE},
+    {"params: kp negative", 4, DOCK_E_PARAM_RANGE},
+};
+
+START_TEST(bad_input_safe_output)
+{
+    const bad_case_t *c = &BAD[_i];
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_sideslip_state_t before;
+    dock_input_t in = mk(-200.0f, 2.0f);
+    dock_output_t out;
+    init_default(&s, &p);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK); /* -0.3608 */
+    memcpy(&before, &s, sizeof(s));
+    in = mk(-150.0f, 5.0f);
+    switch (c->field) {
+    case 0: in.x_m = NAN; break;
+    case 1: in.vel_y_mps = INFINITY; break;
+    case 2: in.dock_speed_mps = 0.0f; break;
+    case 3: in.y_m = 1.0e6f; break;
+    default: p.kp_rad_per_m = -1.0f; break;
+    }
+    ck_assert_msg(dock_sideslip_step(&s, &p, &in, &out) == c->expect, "%s", c->what);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.3608f, 1e-6f);
+    ck_assert_float_eq(out.surge_ref_mps, DOCK_SAFE_SURGE_MPS);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_CROSS_TRACK);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_msg(memcmp(&before, &s, sizeof(s)) == 0, "%s: state changed", c->what);
+}
+END_TEST
+
+/* ---- closed loop (quick kinematic check; the official one is test_closed_loop.c) ------------ */
+
+static double ss_wrap(double a)
+{
+    double w = fmod(a + 3.14159265358979323846, 2.0 * 3.14159265358979323846);
+    if (w < 0.0) {
+        w += 2.0 * 3.14159265358979323846;
+    }
+    return w - 3.14159265358979323846;
+}
+
+/* Unicycle with a first-order heading response (tau 1 s, |r| <= 0.3 rad/s), through-water speed
+ * u_w = clamp(surge_ref - u_c^B, 0, 1.54) along the body axis, drifted by a uniform current. */
+static int closed_loop(double u_dock, double y0, double cx, double cy, double *y_e)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    double x = -300.0, y = y0, psi = 0.0, r = 0.0, vx = u_dock + cx, vy = cy;
+    int k;
+    int crossed = 0;
+    init_default(&s, &p);
+    for (k = 0; (k < 40000) && !crossed; ++k) {
+        dock_input_t in;
+        dock_output_t out;
+        double x0 = x, y_prev = y, ucb, uw;
+        in.x_m = (float)x; in.y_m = (float)y; in.heading_rad = (float)psi;
+        in.vel_x_mps = (float)vx; in.vel_y_mps = (float)vy; in.yaw_rate_radps = (float)r;
+        in.current_x_mps = (float)cx; in.current_y_mps = (float)cy; in.dock_speed_mps = (float)u_dock;
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert(isfinite(out.heading_ref_rad) && isfinite(out.surge_ref_mps));
+        ck_assert(out.surge_ref_mps >= 0.0f && out.surge_ref_mps <= p.surge_max_mps);
+        ck_assert(out.heading_ref_rad >= -3.1415927f && out.heading_ref_rad < 3.1415927f);
+        r = ss_wrap((double)out.heading_ref_rad - psi) / 1.0;
+        r = (r > 0.3) ? 0.3 : ((r < -0.3) ? -0.3 : r);
+        psi = ss_wrap(psi + r * 0.1);
+        ucb = cx * cos(psi) + cy * sin(psi);
+        uw = (double)out.surge_ref_mps - ucb;
+        uw = (uw < 0.0) ? 0.0 : ((uw > 1.54) ? 1.54 : uw);
+        vx = uw * cos(psi) + cx;
+        vy = uw * sin(psi) + cy;
+        x += vx * 0.1;
+        y += vy * 0.1;
+        if ((x0 < -0.7) && (x >= -0.7)) {
+            *y_e = y_prev + ((-0.7 - x0) / (x - x0)) * (y - y_prev);
+            crossed = 1;
+        }
+    }
+    return crossed;
+}
+
+typedef struct {
+    double u_dock, y0, cx, cy;
+} cl_case_t;
+
+/* 10 m lateral offset 300 m out; no current and a 0.3 m/s cross current of both signs. */
+static const cl_case_t CL[] = {
+    {1.0, 10.0, 0.0, 0.0}, {1.0, -10.0, 0.0, 0.0}, {0.3, 10.0, 0.0, 0.0},
+    {1.0, 10.0, 0.0, 0.3}, {1.0, 10.0, 0.0, -0.3}, {1.0, -10.0, 0.0, 0.3},
+    {0.3, 10.0, 0.0, 0.3}, {0.3, 10.0, 0.0, -0.3},
+};
+
+START_TEST(closed_loop_mouth)
+{
+    const cl_case_t *c = &CL[_i];
+    double y_e = 99.0;
+    ck_assert(closed_loop(c->u_dock, c->y0, c->cx, c->cy, &y_e));
+    ck_assert_msg(fabs(y_e) <= 0.2, "u %g y0 %g c (%g, %g): y_e = %f", c->u_dock, c->y0, c->cx, c->cy, y_e);
+}
+END_TEST
+
+/* Currents faster than the docking speed: finite and clamped outputs (checked in closed_loop). */
+START_TEST(closed_loop_fast_current_finite)
+{
+    double y_e = 0.0;
+    (void)closed_loop(0.3, 10.0, 0.0, 0.57, &y_e);
+    (void)closed_loop(0.3, -10.0, 0.4, -0.4, &y_e);
+    (void)closed_loop(0.3, 10.0, -0.4, 0.4, &y_e);
+}
+END_TEST
+
+static Suite *sideslip_suite(void)
+{
+    Suite *s = suite_create("sideslip");
+    TCase *tc;
+    tc = tcase_create("validate");
+    tcase_add_loop_test(tc, validate_table, 0, (int)(sizeof(PARAMS) / sizeof(PARAMS[0])));
+    tcase_add_test(tc, null_and_state);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("cross_track");
+    tcase_add_test(tc, cross_track_values);
+    tcase_add_loop_test(tc, change_point_1, 0, (int)(sizeof(SETTLE) / sizeof(SETTLE[0])));
+    tcase_add_loop_test(tc, offset_plan, 0, (int)(sizeof(OFFSETS) / sizeof(OFFSETS[0])));
+    suite_add_tcase(s, tc);
+    tc = tcase_create("slide_out");
+    tcase_add_test(tc, slide_out_holds_beta_and_speeds_up);
+    tcase_add_loop_test(tc, change_point_2, 0, (int)(sizeof(CP2) / sizeof(CP2[0])));
+    tcase_add_test(tc, parallel_after_change_point_2);
+    tcase_add_test(tc, slide_out_timeout);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("final");
+    tcase_add_test(tc, final_end_points_and_midpoint);
+    tcase_add_test(tc, final_continuous);
+    tcase_add_test(tc, final_from_other_phases);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("bad_input");
+    tcase_add_loop_test(tc, bad_input_safe_output, 0, (int)(sizeof(BAD) / sizeof(BAD[0])));
+    suite_add_tcase(s, tc);
+    tc = tcase_create("closed_loop");
+    tcase_set_timeout(tc, 60);
+    tcase_add_loop_test(tc, closed_loop_mouth, 0, (int)(sizeof(CL) / sizeof(CL[0])));
+    tcase_add_test(tc, closed_loop_fast_current_finite);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(sideslip_suite());
+    int failed;
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return (failed == 0) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
