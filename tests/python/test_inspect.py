@@ -17,9 +17,15 @@ from conftest import result_msg, write_log
 USBL_OFFSET = (0.3, 0.4)  # every synthetic fix is off by (0.3, 0.4) m: |error| = 0.5 m
 
 
-def make_run_log(path):
-    """30 s along y = 0.1 m at 1 m/s, heading 0, from x = -30 to 0; truth and estimates at 10 Hz."""
+def make_run_log(path, outlier=False):
+    """30 s along y = 0.1 m at 1 m/s, heading 0, from x = -30 to 0; truth and estimates at 10 Hz.
+    outlier: one more fix at t = 10.05 s (pinged at 10.0 s), flagged, 40 m off along y."""
     ev = []
+    if outlier:
+        f = dock.usbl_fix_t()
+        f.utime, f.utime_measured, f.is_outlier = 10_050_000, 10_000_000, 1
+        f.station_rel_x_m, f.station_rel_y_m = -(-30.0 + 10.0), -(0.1 + 40.0)
+        ev.append(("USBL_FIX", f, f.utime))
     for k in range(301):
         t = k * 0.1
         us = int(round(t * 1e6))
@@ -86,7 +92,7 @@ def test_inspect_synthetic_run(tmp_path):
     # m_l = m_T + M|v1| - M|v2| = 3 + 52 * 1.0 - 52 * 0.8 = 13.4 N s
     assert "m_l 13.40 N s" in text
     assert "modes: td-cross-track @ 0.0 s, td-final-align @ 20.0 s" in text
-    assert "USBL: 30 fixes, 0 outliers drawn, position error median 0.50 m, max 0.50 m" in text
+    assert "USBL: 30 fixes, 0 outliers drawn; error of the others median 0.50 m, max 0.50 m" in text
     # navigation: 5 cm lateral error everywhere; current estimate (0.1, -0.15) against (0.1, -0.2)
     assert "position error RMS 0.050 m; final current error (+0.000, +0.050) m/s" in text
     assert "outcome: docked" in text and "method touchdown (id 5), level 2" in text
@@ -109,3 +115,11 @@ def test_inspect_truncated_run_log_still_works(tmp_path):
         png, lines = inspect_run.inspect_log(str(tmp_path / "cut.lcmlog"), str(tmp_path))
     text = "\n".join(lines)
     assert "no RUN_RESULT event" in text and "incomplete last event" in text and os.path.isfile(png)
+
+
+def test_inspect_usbl_outlier_reported_apart(tmp_path):
+    p = make_run_log(tmp_path / "run.lcmlog", outlier=True)
+    png, lines = inspect_run.inspect_log(p, str(tmp_path))
+    text = "\n".join(lines)
+    assert "USBL: 31 fixes, 1 outliers drawn; error of the others median 0.50 m, max 0.50 m; " \
+           "outliers' error median 40.00 m" in text

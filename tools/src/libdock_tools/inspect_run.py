@@ -104,8 +104,13 @@ def summarise_run(run):
     if fx is not None and len(fx) and truth is not None and len(truth):
         _, est, true = usbl_positions(fx, truth)
         err = np.linalg.norm(est - true, axis=1)
-        lines.append(f"USBL: {len(fx)} fixes, {int(fx['is_outlier'].sum())} outliers drawn, position error "
-                     f"median {np.median(err):.2f} m, max {err.max():.2f} m")
+        out = fx["is_outlier"] != 0
+        line = f"USBL: {len(fx)} fixes, {int(out.sum())} outliers drawn"
+        if (~out).any():
+            line += f"; error of the others median {np.median(err[~out]):.2f} m, max {err[~out].max():.2f} m"
+        if out.any():
+            line += f"; outliers' error median {np.median(err[out]):.2f} m"
+        lines.append(line)
     nav = run.channels.get("NAV_ESTIMATE")
     if nav is not None and len(nav) and truth is not None and len(truth):
         tn = _t(nav)
@@ -212,10 +217,15 @@ def inspect_figure(run, path):
     if has(fx) and has(truth):
         tm, est, true = usbl_positions(fx, truth)
         out = fx["is_outlier"] != 0
-        ax.plot(tm[~out], est[~out, 0] - true[~out, 0], "b.", ms=3, label="x error")
-        ax.plot(tm[~out], est[~out, 1] - true[~out, 1], "r.", ms=3, label="y error")
+        d = est - true
+        lim = 1.3 * float(np.abs(d[~out]).max()) if (~out).any() else float(np.abs(d).max())
+        lim = max(lim, 0.05)
+        ax.plot(tm[~out], d[~out, 0], "b.", ms=3, label="x error")
+        ax.plot(tm[~out], d[~out, 1], "r.", ms=3, label="y error")
         if out.any():
-            ax.plot(tm[out], np.linalg.norm(est[out] - true[out], axis=1), "kx", ms=4, label="outlier |error|")
+            ax.plot(tm[out], np.clip(np.linalg.norm(d[out], axis=1), -lim, lim * 0.97), "kx", ms=4,
+                    label=f"outliers: |error| (clipped), {int(out.sum())}")
+        ax.set_ylim(-lim, lim)
         ax.set_ylabel("USBL fix - truth [m]")
         ax.legend(fontsize=7)
     else:
@@ -227,14 +237,18 @@ def inspect_figure(run, path):
     ax = axs[2, 1]
     if has(fx) and has(truth):
         tm, est, true = usbl_positions(fx, truth)
+        out = fx["is_outlier"] != 0
         ax.plot(true[:, 0], true[:, 1], "k-", lw=1, label="truth at ping")
-        ax.plot(est[:, 0], est[:, 1], "b.", ms=3, label="USBL fix")
+        ax.plot(est[~out, 0], est[~out, 1], "b.", ms=3, label="USBL fix")
+        if (~out).any():
+            span = np.abs(est[~out, 1] - true[~out, 1]).max() + np.abs(true[:, 1]).max()
+            ax.set_ylim(-1.3 * span - 0.1, 1.3 * span + 0.1)
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         ax.legend(fontsize=7)
     else:
         ax.text(0.5, 0.5, "no USBL_FIX events", ha="center", transform=ax.transAxes)
-    ax.set_title("USBL fixes in {D}")
+    ax.set_title("USBL fixes in {D} (outliers left out)")
     ax.grid(alpha=0.3)
 
     ax = axs[2, 2]
