@@ -7,8 +7,17 @@
 //   2. sil::Plant::step alone (adds thrusters with rotor dynamics, the near-station test, truth);
 //   3. full sil::run_one runs (plant + sensors + navigation + guidance + control + LCM) for
 //      Level 1, 2 and 3, no event log, and Level 2 with an event log;
-// as microseconds per plant step, simulated seconds per wall second, and the ratio of the full
-// Level 2 step to the bare loop. Goals (issue): full step <= 3x bare, >= 10,000x real time.
+// as microseconds per plant step, simulated seconds per second, and the ratio of the full Level 2
+// step to the bare loop. Goals (issue): full step <= 3x bare, >= 10,000x real time per core.
+//
+// Timing: the machine is shared, so each figure is the best of `repeats` measurements, taken on
+// the thread's CPU clock (CLOCK_THREAD_CPUTIME_ID: the time this core spent on the work, which is
+// what "per core" means; a preempted thread does not count the other processes' time). The wall
+// clock of the same best repeat is printed beside it.
+#include <time.h>
+
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,12 +33,28 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+double cpu_now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double wall_now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+struct Timing {
+    double cpu_s = 1e300;   // best repeat, thread CPU time
+    double wall_s = 1e300;  // wall time of that repeat
+    void keep(double cpu, double wall) {
+        if (cpu < cpu_s) {
+            cpu_s = cpu;
+            wall_s = wall;
+        }
+    }
+};
 
 // The bare loop: the floor the full step is compared with.
-double bare_loop_us_per_step(int steps) {
+Timing bare_loop(int steps) {
     sil::ode_thread_init();
     const sil::VehicleParams vp = sil::sparus2_params();
     const sil::Hydrodynamics hydro(vp);
@@ -50,7 +75,8 @@ double bare_loop_us_per_step(int steps) {
     const Eigen::Vector3d current(0.2, -0.3, 0.0);
     const double h = sil::kPlantStepS;
     double checksum = 0.0;
-    const auto t0 = Clock::now();
+    const double c0 = cpu_now();
+    const double w0 = wall_now();
     for (int k = 0; k < steps; ++k) {
         const dReal* r = dBodyGetRotation(body);
         Eigen::Matrix3d R;
@@ -68,36 +94,44 @@ double bare_loop_us_per_step(int steps) {
         dBodyAddTorque(body, t[0], t[1], t[2]);
         dWorldQuickStep(world, h);
     }
-    const double wall = seconds_since(t0);
+    Timing tm;
+    tm.keep(cpu_now() - c0, wall_now() - w0);
     checksum = dBodyGetPosition(body)[0];
     dWorldDestroy(world);
     if (!std::isfinite(checksum)) {
         std::fprintf(stderr, "bench_sil: bare loop diverged\n");
         std::exit(1);
     }
-    return wall / steps * 1e6;
+    return tm;
 }
 
-double plant_us_per_step(int steps) {
+Timing plant_alone(int steps) {
     sil::Plant plant;
     plant.reset(-300.0, 0.0, 0.0, 0.2, -0.3);
     const std::array<double, 3> sp{0.6, 0.58, 0.05};
-    const auto t0 = Clock::now();
+    const double c0 = cpu_now();
+    const double w0 = wall_now();
     for (int k = 0; k < steps; ++k) {
         plant.step(sil::kPlantStepS, sp);
     }
-    return seconds_since(t0) / steps * 1e6;
+    Timing tm;
+    tm.keep(cpu_now() - c0, wall_now() - w0);
+    return tm;
 }
 
 struct RunFigure {
-    double us_per_step = 0.0;
-    double realtime = 0.0;
-    double sim_s = 0.0;
-    double wall_s = 0.0;
+    Timing best;            // best run (per plant step below)
+    double sim_s = 0.0;     // simulated time of that run
     std::string outcome;
+    double us_per_step() const { return best.cpu_s / (sim_s / sil::kPlantStepS) * 1e6; }
+    double wall_us_per_step() const { return best.wall_s / (sim_s / sil::kPlantStepS) * 1e6; }
+    double realtime() const { return sim_s / best.cpu_s; }
 };
 
-RunFigure full_run(int level, const std::string& log_path, int repeats) {
+// The same run (cross-track, current (0.2, -0.3), trial 0, start -300 m) `repeats` times;
+// time_limit_s > 0 stops it early (250 s: the open-water approach only, before the plant's
+// sub-stepped contact phase near the station).
+RunFigure full_run(int level, const std::string& log_path, int repeats, double time_limit_s = 0.0) {
     RunFigure f;
     for (int i = 0; i < repeats; ++i) {
         sil::RunSpec s;
@@ -106,17 +140,20 @@ RunFigure full_run(int level, const std::string& log_path, int repeats) {
         s.current_x_mps = 0.2;
         s.current_y_mps = -0.3;
         s.current_index = 55;
-        s.trial = i;
+        s.trial = 0;
         s.log_path = log_path;
-        const auto t0 = Clock::now();
+        s.time_limit_s = time_limit_s;
+        const double c0 = cpu_now();
+        const double w0 = wall_now();
         const dock::run_result_t r = sil::run_one(s);
-        f.wall_s += seconds_since(t0);
-        f.sim_s += r.sim_time_s;
-        f.outcome = r.outcome_name;
+        const double cpu = cpu_now() - c0;
+        const double wall = wall_now() - w0;
+        if (cpu < f.best.cpu_s) {
+            f.best.keep(cpu, wall);
+            f.sim_s = r.sim_time_s;
+            f.outcome = r.outcome_name;
+        }
     }
-    const double steps = f.sim_s / sil::kPlantStepS;
-    f.us_per_step = f.wall_s / steps * 1e6;
-    f.realtime = f.sim_s / f.wall_s;
     return f;
 }
 
@@ -132,29 +169,46 @@ int main(int argc, char** argv) {
         }
     }
     const double dt = sil::kPlantStepS;
-    const int steps = 30000 * repeats;
-    bare_loop_us_per_step(10000);  // warm up
-    const double bare = bare_loop_us_per_step(steps);
-    const double plant = plant_us_per_step(steps);
-    std::printf("bench_sil: one core, plant step %.3f s (%.0f Hz), %d repeats\n", dt, 1.0 / dt, repeats);
-    std::printf("  bare loop (ODE body + hydrodynamics): %8.3f us/step  %9.0fx real time\n", bare,
-                dt / (bare * 1e-6));
-    std::printf("  sil::Plant::step alone:               %8.3f us/step  %9.0fx real time  (%.2fx bare)\n", plant,
-                dt / (plant * 1e-6), plant / bare);
-    const RunFigure l2 = full_run(2, "", repeats);
-    for (int level = 1; level <= 3; ++level) {
-        const RunFigure f = (level == 2) ? l2 : full_run(level, "", repeats);
-        std::printf("  full run_one, Level %d, no log:        %8.3f us/step  %9.0fx real time  (%.2fx bare)  "
-                    "[%.0f sim s in %.3f wall s, last outcome %s]\n",
-                    level, f.us_per_step, f.realtime, f.us_per_step / bare, f.sim_s, f.wall_s, f.outcome.c_str());
+    const int steps = 30000;  // 300 s at 100 Hz, as long as a protocol run
+    bare_loop(steps);         // warm up
+    Timing bare;
+    Timing plant;
+    for (int i = 0; i < repeats; ++i) {
+        const Timing b = bare_loop(steps);
+        bare.keep(b.cpu_s, b.wall_s);
+        const Timing p = plant_alone(steps);
+        plant.keep(p.cpu_s, p.wall_s);
     }
+    const double bare_us = bare.cpu_s / steps * 1e6;
+    const double plant_us = plant.cpu_s / steps * 1e6;
+    std::printf("bench_sil: one core, plant step %.3f s (%.0f Hz), best of %d repeats, thread CPU time "
+                "(wall time of the same repeat in brackets)\n",
+                dt, 1.0 / dt, repeats);
+    std::printf("  bare loop (ODE body + hydrodynamics):  %7.3f us/step [%7.3f]  %8.0fx real time\n", bare_us,
+                bare.wall_s / steps * 1e6, dt / (bare_us * 1e-6));
+    std::printf("  sil::Plant::step alone (open water):   %7.3f us/step [%7.3f]  %8.0fx real time  %5.2fx bare\n",
+                plant_us, plant.wall_s / steps * 1e6, dt / (plant_us * 1e-6), plant_us / bare_us);
+    RunFigure l2;
+    for (int level = 1; level <= 3; ++level) {
+        const RunFigure f = full_run(level, "", repeats);
+        if (level == 2) {
+            l2 = f;
+        }
+        std::printf("  run_one Level %d, no log:               %7.3f us/step [%7.3f]  %8.0fx real time  %5.2fx bare"
+                    "  (%.0f s simulated, %s)\n",
+                    level, f.us_per_step(), f.wall_us_per_step(), f.realtime(), f.us_per_step() / bare_us, f.sim_s,
+                    f.outcome.c_str());
+    }
+    const RunFigure ap = full_run(2, "", repeats, 250.0);
+    std::printf("  run_one Level 2, approach only (250 s): %6.3f us/step [%7.3f]  %8.0fx real time  %5.2fx bare\n",
+                ap.us_per_step(), ap.wall_us_per_step(), ap.realtime(), ap.us_per_step() / bare_us);
     const std::string log_path = "bench_sil_tmp.lcmlog";
     const RunFigure lg = full_run(2, log_path, repeats);
     std::remove(log_path.c_str());
-    std::printf("  full run_one, Level 2, event log:     %8.3f us/step  %9.0fx real time  (%.2fx bare)\n",
-                lg.us_per_step, lg.realtime, lg.us_per_step / bare);
-    std::printf("summary: full Level 2 step / bare loop = %.2f (goal <= 3); Level 2 = %.0fx real time per core "
-                "(goal >= 10000)\n",
-                l2.us_per_step / bare, l2.realtime);
+    std::printf("  run_one Level 2, with event log:       %7.3f us/step [%7.3f]  %8.0fx real time  %5.2fx bare\n",
+                lg.us_per_step(), lg.wall_us_per_step(), lg.realtime(), lg.us_per_step() / bare_us);
+    std::printf("summary: Level 2 full step / bare loop = %.2f over the whole run, %.2f in open water (goal <= 3); "
+                "Level 2 = %.0fx real time per core over the whole run, %.0fx in open water (goal >= 10000)\n",
+                l2.us_per_step() / bare_us, ap.us_per_step() / bare_us, l2.realtime(), ap.realtime());
     return 0;
 }

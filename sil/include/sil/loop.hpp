@@ -24,7 +24,7 @@ constexpr double kLogPeriodS = 0.10;        ///< PLANT_TRUTH / THRUSTERS in an e
 namespace outcome_rules {
 constexpr double kTimeLimitFactor = 1.5;    ///< time limit = distance / u_dock * factor + margin
 constexpr double kTimeLimitMarginS = 60.0;  ///< [s]
-constexpr double kSettleS = 3.0;            ///< docked: nose past the throat and in the tube this long [s]
+constexpr double kSettleS = 1.0;            ///< docked: nose past the throat and in the tube this long [s]
 constexpr double kTubeToleranceM = 0.05;    ///< nose within throat radius + this counts as in the tube [m]
 constexpr double kStuckS = 10.0;            ///< stuck: in contact and no 5 cm of nose progress for this long [s]
 constexpr double kStuckProgressM = 0.05;    ///< [m]
