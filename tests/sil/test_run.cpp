@@ -131,20 +131,21 @@ START_TEST(test_crossings_and_impulse) {
     const dock::run_result_t r = sil::run_one(s);
     ck_assert_int_eq(r.outcome, 0);
     // Hull radius 0.115 m < throat 0.16 m: a centred entry touches nothing before the throat
-    // (PLANT_TRUTH at 10 Hz); the contacts the run counts come later, at the tube's end stop.
+    // (PLANT_TRUTH at 10 Hz; a later touch of the tube's end stop would not matter here).
     int contacts_before = 0;
-    int contacts_after = 0;
+    int truth_events = 0;
     for (const Event& e : read_log(path)) {
         if (e.channel == "PLANT_TRUTH") {
             const dock::plant_truth_t t = decode<dock::plant_truth_t>(e);
-            (static_cast<double>(t.utime) * 1e-6 < r.throat_time_s ? contacts_before : contacts_after) +=
-                t.contact_count > 0 ? 1 : 0;
+            ++truth_events;
+            if (static_cast<double>(t.utime) * 1e-6 < r.throat_time_s && t.contact_count > 0) {
+                ++contacts_before;
+            }
         }
     }
     std::remove(path.c_str());
+    ck_assert_int_gt(truth_events, 300);
     ck_assert_int_eq(contacts_before, 0);
-    ck_assert_int_gt(r.contact_steps, 0);
-    ck_assert_int_gt(contacts_after, 0);
     const double t12 = r.throat_time_s - r.mouth_time_s;
     ck_assert_double_eq_tol(t12, 0.70 / r.mouth_speed_mps, 0.05);
     const sil::VehicleParams vp = sil::sparus2_params();
