@@ -1,0 +1,38 @@
+"""The tools' copies of ids and names agree with the C headers and the LCM definition they come from."""
+
+import os
+import re
+
+from libdock_tools import constants
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def read(rel):
+    with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
+        return fh.read()
+
+
+def test_modes_match_dock_types_h():
+    ids = {int(v) for name, v in re.findall(r"DOCK_MODE_(\w+)\s*=\s*(\d+)", read("libdock/include/libdock/dock_types.h"))
+           if name != "FUZZY_SECTION_BASE"}
+    assert ids == set(constants.MODE_NAMES)
+    base = re.search(r"DOCK_MODE_FUZZY_SECTION_BASE\s*=\s*(\d+)", read("libdock/include/libdock/dock_types.h"))
+    assert int(base.group(1)) == constants.FUZZY_SECTION_BASE
+    assert constants.mode_name(43) == "fuzzy-section-3" and constants.mode_name(99) == "mode-99"
+
+
+def test_methods_match_dock_law_h():
+    pairs = re.findall(r"DOCK_METHOD_\w+\s*=\s*(\d+),?\s*/\*\*<\s*\"([a-z-]+)\"", read("libdock/include/libdock/dock_law.h"))
+    assert {int(i): n for i, n in pairs} == constants.METHOD_NAMES
+
+
+def test_outcomes_match_run_result_lcm():
+    line = next(ln for ln in read("lcmtypes/run_result_t.lcm").splitlines() if "int8_t  outcome;" in ln)
+    found = {int(c): n for c, n in re.findall(r"(\d+) (\w+)", line.split("//", 1)[1])}
+    assert found == constants.OUTCOME_NAMES
+
+
+def test_full_study_size():
+    # 9 x 9 currents x 50 trials x 7 methods x 3 levels = 81 x 50 x 21 = 85,050
+    assert constants.FULL_STUDY_RUNS == 85050
