@@ -68,6 +68,23 @@ START_TEST(wrap_huge_finite)
 }
 END_TEST
 
+/* Just below -pi: fmodf gives a tiny negative value, + 2pi rounds to 2pi, and the result would be
+ * +pi (outside the half-open range) without the fold-back. Exact answer pi - 2.4e-7 rounds in
+ * float to either 3.1415925 or (folded) -pi; both are in range and within 5e-7 of the exact angle
+ * modulo 2 pi. */
+START_TEST(wrap_rounding_at_pi)
+{
+    float a = nextafterf(-PI_F, -INFINITY);
+    int k;
+    for (k = 0; k < 8; ++k) {
+        float w = 99.0f;
+        ck_assert_int_eq(dock_angle_wrap(a, &w), DOCK_OK);
+        ck_assert_msg((w >= -PI_F) && (w < PI_F), "a=%.9g w=%.9g", (double)a, (double)w);
+        a = nextafterf(a, -INFINITY);
+    }
+}
+END_TEST
+
 START_TEST(wrap_invalid)
 {
     float w = 99.0f;
@@ -135,6 +152,7 @@ static Suite *angle_suite(void)
     tc = tcase_create("wrap_range");
     tcase_add_test(tc, wrap_range_property);
     tcase_add_test(tc, wrap_huge_finite);
+    tcase_add_test(tc, wrap_rounding_at_pi);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("wrap_invalid");
