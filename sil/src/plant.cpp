@@ -22,6 +22,7 @@ struct OdeThreadData {
 };
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kEndStopContacts = 4;  // capsule-box gives at most a few points
 
 Eigen::Matrix3d body_rotation(dBodyID b) {
     const dReal* r = dBodyGetRotation(b);  // 3x4, row-major
@@ -77,8 +78,8 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
     if (!(std::isfinite(opt_.near_margin_m) && opt_.near_margin_m >= 0.0)) {
         throw std::invalid_argument("PlantOptions: near_margin_m must be >= 0");
     }
-    if (opt_.max_contacts < 1 || opt_.max_contacts > static_cast<int>(contacts_.size())) {
-        throw std::invalid_argument("PlantOptions: max_contacts must be 1..64");
+    if (opt_.max_contacts < 1 || opt_.max_contacts > static_cast<int>(contacts_.size()) - kEndStopContacts) {
+        throw std::invalid_argument("PlantOptions: max_contacts must be 1..60");
     }
     ode_thread_init();
     for (int i = 0; i < 3; ++i) {
@@ -209,6 +210,10 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
     int n = 0;
     if (near) {
         n = dCollide(hull_, station_->geom(), opt_.max_contacts, &contacts_[0].geom, sizeof(dContact));
+        if (station_->end_stop_geom() != nullptr && n < static_cast<int>(contacts_.size())) {
+            const int room = std::min(kEndStopContacts, static_cast<int>(contacts_.size()) - n);
+            n += dCollide(hull_, station_->end_stop_geom(), room, &contacts_[n].geom, sizeof(dContact));
+        }
         const StationParams& sp = station_->params();
         for (int i = 0; i < n; ++i) {
             dContact& c = contacts_[i];

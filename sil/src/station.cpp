@@ -39,11 +39,7 @@ std::vector<std::array<double, 2>> station_profile(const StationParams& p) {
     prof.push_back({p.mouth_x_m, p.mouth_radius_m});         // mouth rim, inner edge
     prof.push_back({0.0, p.throat_radius_m});                // throat (inner cone -> tube)
     prof.push_back({xe, p.throat_radius_m});                 // back of the tube, inner
-    if (p.end_stop) {
-        prof.push_back({xe, 0.0});                           // end-stop plate, inner face centre
-        prof.push_back({xe + t, 0.0});                       // end-stop plate, outer face centre
-    }
-    prof.push_back({xe + t, p.throat_radius_m + t});         // back of the tube, outer
+    prof.push_back({xe, p.throat_radius_m + t});             // back of the tube, outer
     prof.push_back({0.0, p.throat_radius_m + t});            // outer skin at the throat
     prof.push_back({p.mouth_x_m, p.mouth_radius_m + t});     // mouth rim, outer edge
     return prof;  // closes back to the first point across the rim annulus
@@ -97,9 +93,18 @@ StationGeometry::StationGeometry(const StationParams& p, dSpaceID space) : p_(p)
     dGeomTriMeshEnableTC(geom_, dCapsuleClass, 0);
     dGeomTriMeshEnableTC(geom_, dCylinderClass, 0);
     dGeomSetPosition(geom_, 0.0, 0.0, 0.0);
+    if (p_.end_stop) {
+        const double side = 2.0 * (p_.throat_radius_m + p_.wall_thickness_m);
+        stop_ = dCreateBox(space, p_.wall_thickness_m, side, side);
+        dGeomSetPosition(stop_, p_.tube_length_m + 0.5 * p_.wall_thickness_m, 0.0, 0.0);
+        bounds_[3] = std::fmax(bounds_[3], p_.tube_length_m + p_.wall_thickness_m);
+    }
 }
 
 StationGeometry::~StationGeometry() {
+    if (stop_ != nullptr) {
+        dGeomDestroy(stop_);
+    }
     if (geom_ != nullptr) {
         dGeomDestroy(geom_);
     }

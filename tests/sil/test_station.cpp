@@ -18,18 +18,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 START_TEST(test_profile_points) {
-    const sil::StationParams p;  // defaults: R 0.50 at -0.70, r 0.16, tube 1.60, wall 0.03, end stop
+    const sil::StationParams p;  // defaults: R 0.50 at -0.70, r 0.16, tube 1.60, wall 0.03
     const std::vector<std::array<double, 2>> prof = sil::station_profile(p);
-    const double expect[][2] = {{-0.70, 0.50}, {0.0, 0.16}, {1.60, 0.16}, {1.60, 0.0},
-                                {1.63, 0.0},   {1.63, 0.19}, {0.0, 0.19}, {-0.70, 0.53}};
-    ck_assert_uint_eq(prof.size(), 8);
-    for (int i = 0; i < 8; ++i) {
+    const double expect[][2] = {{-0.70, 0.50}, {0.0, 0.16}, {1.60, 0.16},
+                                {1.60, 0.19},  {0.0, 0.19}, {-0.70, 0.53}};
+    ck_assert_uint_eq(prof.size(), 6);
+    for (int i = 0; i < 6; ++i) {
         ck_assert_double_eq_tol(prof[i][0], expect[i][0], 1e-12);
         ck_assert_double_eq_tol(prof[i][1], expect[i][1], 1e-12);
     }
-    sil::StationParams open = p;
-    open.end_stop = false;
-    ck_assert_uint_eq(sil::station_profile(open).size(), 6);
 }
 END_TEST
 
@@ -47,17 +44,15 @@ START_TEST(test_mesh_closed_and_outward) {
     World w;
     const sil::StationParams p;
     sil::StationGeometry g(p, w.space);
-    // Triangles per facet column: 5 profile edges off the axis x 2 + 2 edges touching it x 1 = 12;
-    // the edge along the axis (end plate thickness) gives none: 48 * 12 = 576.
+    // Triangles: 6 profile edges x 2 per facet column x 48 columns = 576.
     ck_assert_int_eq(g.triangle_count(), 576);
     // Signed volume by the divergence theorem (sum of det(v0, v1, v2) / 6): positive when the
     // normals point out of the solid. Expected: the wall of revolution, by hand,
     //   tube shell  pi (0.19^2 - 0.16^2) 1.6            = 0.0527788
-    //   end plate   pi 0.19^2 0.03                      = 0.0034023
     //   cone shell  pi 0.7 / 3 [(0.53^2 + 0.53*0.19 + 0.19^2) - (0.5^2 + 0.5*0.16 + 0.16^2)]
     //             = 0.7330383 * (0.4177 - 0.3556)        = 0.0455217
-    //   sum 0.1017028 m^3; a regular 48-gon of circumradius r has area r^2 * 48/(2 pi) sin(2 pi/48)
-    //   = 0.9971452 pi r^2, so the faceted solid holds 0.1014125 m^3.
+    //   sum 0.0983005 m^3; a regular 48-gon of circumradius r has area r^2 * 48/(2 pi) sin(2 pi/48)
+    //   = 0.9971452 pi r^2, so the faceted solid holds 0.0980199 m^3.
     dTriMeshDataID data = dGeomTriMeshGetTriMeshDataID(g.geom());
     (void)data;
     double vol = 0.0;
@@ -67,11 +62,11 @@ START_TEST(test_mesh_closed_and_outward) {
         vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                 a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
     }
-    ck_assert_double_eq_tol(vol, 0.1014125, 2e-6);
+    ck_assert_double_eq_tol(vol, 0.0980199, 2e-6);
     // Bounds.
     const std::array<double, 6>& bb = g.bounds();
     ck_assert_double_eq_tol(bb[0], -0.70, 1e-12);
-    ck_assert_double_eq_tol(bb[3], 1.63, 1e-12);
+    ck_assert_double_eq_tol(bb[3], 1.63, 1e-12);  // the end stop's back face
     ck_assert_double_eq_tol(bb[4], 0.53, 1e-12);
     ck_assert_double_eq_tol(bb[1], -0.53, 1e-12);
 }
@@ -96,6 +91,14 @@ START_TEST(test_contacts) {
     // Centred in the tube (hull r 0.115 < tube r 0.16, nose at 1.55 < end plate 1.60): free.
     dGeomID h = hull_at(w.space, 0.75, 0.0, 0.0, 0.0);
     ck_assert_int_eq(dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom)), 0);
+    // Nose 1 cm into the end stop (box at x 1.60..1.63): contacts from the box only.
+    dGeomSetPosition(h, 0.81, 0.0, 0.0);
+    ck_assert_int_eq(dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom)), 0);
+    ck_assert_ptr_nonnull(g.end_stop_geom());
+    const int ns = dCollide(h, g.end_stop_geom(), 4, cg, sizeof(dContactGeom));
+    ck_assert_int_gt(ns, 0);
+    ck_assert_double_ge(std::fabs(cg[0].normal[0]), 0.99);
+    ck_assert_double_eq_tol(cg[0].depth, 0.01, 1e-6);
     // Far in front of the mouth: free.
     dGeomSetPosition(h, -3.0, 0.0, 0.0);
     ck_assert_int_eq(dCollide(h, g.geom(), 16, cg, sizeof(dContactGeom)), 0);

@@ -70,7 +70,7 @@ struct PlantOptions {
     bool collisions = true;          ///< collide the hull with the station when near it
     int near_substeps = 2;           ///< sub-steps per plant step near the station [count]
     double near_margin_m = 0.5;      ///< extra reach of the bounding test [m]
-    int max_contacts = 16;           ///< contact points per sub-step (1..64) [count]
+    int max_contacts = 16;           ///< hull-funnel contact points per sub-step (1..60; + up to 4 on the end stop) [count]
 };
 
 class Plant {

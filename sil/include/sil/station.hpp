@@ -3,8 +3,9 @@
 // Station frame = {D}: axis along +x through y = 0, z = 0, station heading 0. The wall is a solid
 // of revolution about the x axis with a closed cross-section (profile), so the trimesh is a
 // closed, outward-oriented shell: inner cone from the mouth (x_m, R) to the throat (0, r_t), inner
-// tube (0, r_t) -> (L_t, r_t), an end stop (a plate closing the tube's back, optional), then the
-// outer skin offset by the wall thickness, and the mouth's rim annulus closing the section.
+// tube (0, r_t) -> (L_t, r_t), the tube's back annulus, the outer skin offset by the wall
+// thickness, and the mouth's rim annulus closing the section. The end stop that closes the tube's
+// back is a separate ODE box (convex primitives collide more robustly than a triangle fan).
 #pragma once
 
 #include <array>
@@ -20,7 +21,7 @@ struct StationParams {
     double throat_radius_m = 0.16;    ///< inner radius at the throat x = 0 and of the tube [m] (assumption)
     double tube_length_m = 1.60;      ///< tube length along +x from the throat [m] (assumption)
     double wall_thickness_m = 0.03;   ///< radial wall thickness of the shell [m] (assumption)
-    bool end_stop = true;             ///< close the tube's back with a plate (the vehicle stops there)
+    bool end_stop = true;             ///< close the tube's back with a plate (a box of wall thickness)
     int segments = 48;                ///< facets around the axis [count]
     // Contact (ODE surface parameters)
     double friction_mu = 0.3;         ///< Coulomb friction, POM rails on the hull (assumption)
@@ -33,7 +34,8 @@ struct StationParams {
 /// Throws std::invalid_argument naming the first bad field.
 void validate(const StationParams& p);
 
-/// Closed cross-section of the wall in the (x, r) half-plane, ordered with the solid on the left.
+/// Closed cross-section of the funnel-and-tube wall in the (x, r) half-plane, ordered with the
+/// solid on the left (the end stop is not part of it).
 std::vector<std::array<double, 2>> station_profile(const StationParams& p);
 
 /// Owns the trimesh data and geom (inside a space owned by the caller). Not copyable.
@@ -45,6 +47,8 @@ public:
     StationGeometry& operator=(const StationGeometry&) = delete;
 
     dGeomID geom() const { return geom_; }
+    /// The end-stop box behind the tube, nullptr without end stop.
+    dGeomID end_stop_geom() const { return stop_; }
     int triangle_count() const { return static_cast<int>(indices_.size() / 3); }
     /// Axis-aligned bounds of the wall in {D}: {xmin, ymin, zmin, xmax, ymax, zmax} [m].
     const std::array<double, 6>& bounds() const { return bounds_; }
@@ -57,6 +61,7 @@ private:
     std::array<double, 6> bounds_{};
     dTriMeshDataID data_ = nullptr;
     dGeomID geom_ = nullptr;
+    dGeomID stop_ = nullptr;
 };
 
 }  // namespace sil
