@@ -65,8 +65,8 @@ def test_report(small_sweep, tmp_path):
     text = open(path, encoding="utf-8").read()
     p = _Imgs()
     p.feed(text)
-    # scores + gmap + one g_bar figure per (level, method)
-    assert len(p.srcs) == 4
+    # scores + gmap + collision + one g_bar figure per (level, method)
+    assert len(p.srcs) == 5
     for src in p.srcs:
         assert not src.startswith(("http:", "https:", "/")), "report must be readable offline"
         f = out / src
@@ -79,7 +79,7 @@ def test_report(small_sweep, tmp_path):
 def test_figures_each_written(small_sweep, tmp_path):
     _, s = summarise_sweep(small_sweep)
     figs = plots.all_figures(s, str(tmp_path / "f"))
-    assert set(figs) == {"gmap", "scores", "gbar_level1_pure-pursuit", "gbar_level1_pgcc"}
+    assert set(figs) == {"gmap", "scores", "collision", "gbar_level1_pure-pursuit", "gbar_level1_pgcc"}
     for f in figs.values():
         assert os.path.getsize(f) > 5000
 
@@ -125,6 +125,6 @@ def test_cli_score_tables_plots_report_gmap(small_sweep, tmp_path):
     cp = _cli("gmap", "--out", str(tmp_path / "g.png"))
     assert cp.returncode == 0 and (tmp_path / "g.png").is_file()
     cp = _cli("plots", small_sweep, "--out", str(tmp_path / "pl"))
-    assert cp.returncode == 0 and len(os.listdir(tmp_path / "pl")) == 4
+    assert cp.returncode == 0 and len(os.listdir(tmp_path / "pl")) == 5
     cp = _cli("nonsense")
     assert cp.returncode == 2 and "invalid choice" in cp.stderr

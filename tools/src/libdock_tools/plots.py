@@ -118,11 +118,36 @@ def method_map_figure(summary, level_index, method_index, path):
     return _save(fig, path)
 
 
+def collision_figure(summary, path):
+    """g against the momentum lost m_l (eq. 42) for the runs that crossed both sections: the
+    survey tuned g's weights so that g reflects the collision analysis."""
+    s = summary
+    ok = np.isfinite(s.run_m_l)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for lvl in s.levels:
+        m = ok & (s.run_level == lvl)
+        if m.any():
+            ax.plot(s.run_m_l[m], s.g[m], ".", ms=3, alpha=0.6, label=f"level {int(lvl)} ({int(m.sum())} runs)")
+    if ok.sum() > 2 and np.ptp(s.run_m_l[ok]) > 0:
+        r = np.corrcoef(s.run_m_l[ok], s.g[ok])[0, 1]
+        ax.set_title(f"g against momentum lost (runs through the throat), Pearson r = {r:.2f}", fontsize=9)
+    else:
+        ax.set_title("g against momentum lost (runs through the throat)", fontsize=9)
+    ax.set_xlabel(r"$m_l = m_T + m_{s1} - m_{s2}$ [N s]")
+    ax.set_ylabel("g")
+    ax.grid(alpha=0.3)
+    if ok.any():
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def all_figures(summary, out_dir):
     """Writes every figure of a summary into out_dir; returns {name: path}."""
     os.makedirs(out_dir, exist_ok=True)
     figs = {"gmap": gmap_figure(os.path.join(out_dir, "gmap.png")),
-            "scores": score_summary_figure(summary, os.path.join(out_dir, "scores.png"))}
+            "scores": score_summary_figure(summary, os.path.join(out_dir, "scores.png")),
+            "collision": collision_figure(summary, os.path.join(out_dir, "collision.png"))}
     for i, lvl in enumerate(summary.levels):
         for j, mid in enumerate(summary.methods):
             if summary.runs[i, j] == 0:

@@ -115,6 +115,10 @@ def write_report(sweep, summary, out_dir):
     parts += ["<h2>Score summary (cf. survey Fig. 21)</h2>", f"<img src='{rel(figs['scores'])}' alt='scores'>",
               "<h2>Geometric value for our station (cf. survey Fig. 19)</h2>",
               f"<img src='{rel(figs['gmap'])}' alt='g map'>",
+              "<h2>Geometric value against the collision analysis</h2>",
+              "<p>Each point is a run whose nose crossed both the mouth and the throat planes; the survey "
+              "chose the weights w1, w2 so that g follows the momentum lost m_l.</p>",
+              f"<img src='{rel(figs['collision'])}' alt='g against m_l'>",
               "<h2>Mean geometric value over the current grid (cf. survey Figs. 22-27)</h2>"]
     for i, lvl in enumerate(s.levels):
         parts.append(f"<h3>Level {int(lvl)}</h3>")

@@ -170,6 +170,8 @@ class Summary:
     duplicates: int = 0
     off_grid: int = 0
     notes: list = field(default_factory=list)
+    run_m_l: np.ndarray = None  # (N,) m_l of each run in g's order, NaN unless both sections crossed [N s]
+    run_level: np.ndarray = None  # (N,) level of each run in g's order
     g_rule: str = "rim"          # "rim": min(g, 0) outside the mouth radius; "literal": formula only
     rim_capped: int = 0          # runs whose positive g was set to 0 because they crossed outside the rim
 
@@ -283,7 +285,7 @@ def summarise(results: np.ndarray, manifest: dict | None = None, mouth_radius=MO
                      f"missing grid points count as failures in the score")
     return Summary(levels, methods, u, v, trials, exp_trials, g, gbar, nruns, trial_maps, sc, tscores,
                    smean, sstd, n_tm, counts, runs, expected, mean_ml, duplicates, off_grid, notes,
-                   "literal" if mouth_radius is None else "rim", capped)
+                   col["m_l"], rk["level"].astype(np.int64), "literal" if mouth_radius is None else "rim", capped)
 
 
 def summarise_sweep(path, literal_g=False):
