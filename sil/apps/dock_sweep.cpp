@@ -1,6 +1,7 @@
 // dock-sweep: the resumable, parallel Monte Carlo sweep of SIL docking runs (docs/sweep.md).
 // The command line and the engine live in sil/src/sweep.cpp; this program gives them the real
-// run function, sil::run_one, and ODE's per-thread set-up for the worker threads.
+// run function, sil::run_one, and ODE's per-worker set-up. Workers are forked processes by default:
+// Debian's ODE keeps process-wide collision state (docs/sweep.md, "Workers").
 #include "sil/plant.hpp"
 #include "sil/run.hpp"
 #include "sil/sweep.hpp"
@@ -10,5 +11,6 @@ int main(int argc, char** argv) {
     // that steps a world. sil::ode_thread_init does both (once-flag + thread_local, freed when the
     // thread ends); Plant's constructor calls it too, each worker calls it first to fail early.
     return sil::sweep_main(
-        argc, argv, [](const sil::RunSpec& spec) { return sil::run_one(spec); }, [] { sil::ode_thread_init(); });
+        argc, argv, [](const sil::RunSpec& spec) { return sil::run_one(spec); }, [] { sil::ode_thread_init(); }, {},
+        sil::WorkerMode::Processes);
 }

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -23,6 +24,10 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <poll.h>
 
 #include <lcm/eventlog.h>
 
@@ -697,6 +702,12 @@ std::string run_log_path(const std::string& out_dir, const RunKey& key) {
 
 // ---- the engine -----------------------------------------------------------------------------
 
+WorkerMode parse_worker_mode(const std::string& text) {
+    if (text == "threads") return WorkerMode::Threads;
+    if (text == "processes") return WorkerMode::Processes;
+    throw std::invalid_argument("unknown worker mode '" + text + "' (threads or processes)");
+}
+
 namespace {
 
 std::string read_text(const std::string& path) {
@@ -806,6 +817,216 @@ std::string format_duration(double s) {
         std::snprintf(buf, sizeof buf, "%lds", t);
     }
     return buf;
+}
+
+// ---- worker processes ----
+// Each worker process takes the next item from an index in shared memory, runs it and sends
+// frames to the parent through its own pipe: 9-byte header (type, item index u32, payload length
+// u32, big-endian) + payload. 'S' run started, 'R' result (encoded run_result_t), 'M' the re-run for
+// a failure log differed, 'E' error message (the worker stops). Processes share nothing but that
+// index, so libraries with process-wide state (ODE built without thread-local storage) are safe.
+struct SharedControl {
+    std::atomic<std::uint64_t> next{0};
+    std::atomic<int> stop{0};
+};
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "the shared-memory counters must be lock-free to work across processes");
+
+bool write_all(int fd, const void* data, std::size_t len) {
+    const char* p = static_cast<const char*>(data);
+    while (len > 0) {
+        ssize_t k = ::write(fd, p, len);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return false;
+        p += k;
+        len -= static_cast<std::size_t>(k);
+    }
+    return true;
+}
+
+bool send_frame(int fd, char type, std::uint32_t index, const void* payload, std::uint32_t len) {
+    unsigned char h[9];
+    h[0] = static_cast<unsigned char>(type);
+    for (int i = 0; i < 4; ++i) {
+        h[1 + i] = static_cast<unsigned char>(index >> (24 - 8 * i));
+        h[5 + i] = static_cast<unsigned char>(len >> (24 - 8 * i));
+    }
+    return write_all(fd, h, sizeof h) && (len == 0 || write_all(fd, payload, len));
+}
+
+[[noreturn]] void worker_process(int fd, SharedControl* ctl, std::size_t count, const SweepOptions& options,
+                                 const std::function<dock::run_result_t(std::size_t, bool*)>& execute,
+                                 const std::function<RunKey(std::size_t)>& key_at) {
+    auto send_error = [&](std::uint32_t index, const std::string& msg) {
+        send_frame(fd, 'E', index, msg.data(), static_cast<std::uint32_t>(msg.size()));
+        ctl->stop = 1;
+    };
+    bool ready = true;
+    if (options.thread_init) {
+        try {
+            options.thread_init();
+        } catch (const std::exception& e) {
+            send_error(0, std::string("worker set-up: ") + e.what());
+            ready = false;
+        }
+    }
+    std::vector<unsigned char> buf;
+    while (ready && ctl->stop.load() == 0 && !(options.stop != nullptr && options.stop->load())) {
+        std::uint64_t n = ctl->next.fetch_add(1);
+        if (n >= count) break;
+        const auto index = static_cast<std::uint32_t>(n);
+        if (!send_frame(fd, 'S', index, nullptr, 0)) break;
+        try {
+            bool differs = false;
+            dock::run_result_t r = execute(n, &differs);
+            buf.resize(static_cast<std::size_t>(r.getEncodedSize()));
+            r.encode(buf.data(), 0, static_cast<int>(buf.size()));
+            if (!send_frame(fd, 'R', index, buf.data(), static_cast<std::uint32_t>(buf.size()))) break;
+            if (differs) send_frame(fd, 'M', index, nullptr, 0);
+        } catch (const std::exception& e) {
+            send_error(index, "run " + to_string(key_at(n)) + ": " + e.what());
+            break;
+        } catch (...) {
+            send_error(index, "run " + to_string(key_at(n)) + ": unknown exception");
+            break;
+        }
+    }
+    if (options.thread_cleanup) {
+        try {
+            options.thread_cleanup();
+        } catch (const std::exception& e) {
+            send_error(0, std::string("worker clean-up: ") + e.what());
+        }
+    }
+    ::close(fd);
+    ::_exit(0);  // no atexit handlers, no stdio flush: the parent owns every file
+}
+
+void run_in_processes(unsigned jobs, std::size_t count, const SweepOptions& options,
+                      const std::function<dock::run_result_t(std::size_t, bool*)>& execute,
+                      const std::function<RunKey(std::size_t)>& key_at,
+                      const std::function<void(const std::vector<dock::run_result_t>&, bool)>& consume,
+                      const std::function<void(const std::string&)>& record_error,
+                      const std::function<bool()>& stop_requested, std::size_t* relog_mismatch) {
+    void* mem = ::mmap(nullptr, sizeof(SharedControl), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (mem == MAP_FAILED) throw std::runtime_error(std::string("mmap of the shared work index: ") + std::strerror(errno));
+    auto* ctl = new (mem) SharedControl();
+    struct Child {
+        pid_t pid = -1;
+        int fd = -1;
+        std::string buf;
+        long current = -1;  // item being run, -1 none
+    };
+    std::vector<Child> children;
+    const pid_t parent = ::getpid();
+    std::fflush(nullptr);  // nothing buffered may be written twice
+    for (unsigned j = 0; j < jobs; ++j) {
+        int p[2];
+        if (::pipe(p) != 0) {
+            record_error(std::string("pipe: ") + std::strerror(errno));
+            break;
+        }
+        pid_t pid = ::fork();
+        if (pid < 0) {
+            ::close(p[0]);
+            ::close(p[1]);
+            record_error(std::string("fork: ") + std::strerror(errno));
+            break;
+        }
+        if (pid == 0) {
+            ::close(p[0]);
+            for (const Child& c : children) ::close(c.fd);
+            ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the sweep dies, its workers die with it
+            if (::getppid() != parent) ::_exit(1);
+            worker_process(p[1], ctl, count, options, execute, key_at);
+        }
+        ::close(p[1]);
+        Child c;
+        c.pid = pid;
+        c.fd = p[0];
+        children.push_back(std::move(c));
+    }
+    if (children.empty()) ctl->stop = 1;
+
+    std::size_t open = children.size();
+    std::vector<pollfd> pfds;
+    std::vector<std::size_t> which;
+    std::vector<char> chunk(1 << 16);
+    while (open > 0) {
+        pfds.clear();
+        which.clear();
+        for (std::size_t i = 0; i < children.size(); ++i) {
+            if (children[i].fd >= 0) {
+                pfds.push_back(pollfd{children[i].fd, POLLIN, 0});
+                which.push_back(i);
+            }
+        }
+        int rc = ::poll(pfds.data(), static_cast<nfds_t>(pfds.size()), 250);
+        if (rc < 0 && errno != EINTR) {
+            record_error(std::string("poll: ") + std::strerror(errno));
+            ctl->stop = 1;
+        }
+        std::vector<dock::run_result_t> batch;
+        for (std::size_t k = 0; rc > 0 && k < pfds.size(); ++k) {
+            if ((pfds[k].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+            Child& c = children[which[k]];
+            ssize_t got = ::read(c.fd, chunk.data(), chunk.size());
+            if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+            if (got > 0) {
+                c.buf.append(chunk.data(), static_cast<std::size_t>(got));
+            }
+            // complete frames
+            std::size_t at = 0;
+            while (c.buf.size() - at >= 9) {
+                const auto* h = reinterpret_cast<const unsigned char*>(c.buf.data() + at);
+                const char type = static_cast<char>(h[0]);
+                const auto index = static_cast<std::size_t>(be(h + 1, 4));
+                const auto len = static_cast<std::size_t>(be(h + 5, 4));
+                if (c.buf.size() - at < 9 + len) break;
+                const char* payload = c.buf.data() + at + 9;
+                if (type == 'S') {
+                    c.current = static_cast<long>(index);
+                } else if (type == 'R') {
+                    dock::run_result_t r;
+                    if (index >= count || r.decode(payload, 0, static_cast<int>(len)) != static_cast<int>(len) ||
+                        key_of(r) != key_at(index)) {
+                        record_error("worker process " + std::to_string(c.pid) + " sent a malformed result");
+                    } else {
+                        batch.push_back(std::move(r));
+                    }
+                    c.current = -1;
+                } else if (type == 'M') {
+                    ++*relog_mismatch;
+                } else if (type == 'E') {
+                    record_error(std::string(payload, len));
+                    c.current = -1;
+                } else {
+                    record_error("worker process " + std::to_string(c.pid) + " sent an unknown frame");
+                }
+                at += 9 + len;
+            }
+            c.buf.erase(0, at);
+            if (got == 0 || got < 0) {  // end of the pipe: the worker has finished or died
+                ::close(c.fd);
+                c.fd = -1;
+                --open;
+                int status = 0;
+                while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
+                }
+                const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+                if (!clean || c.current >= 0) {
+                    std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                          : "exited with status " + std::to_string(WEXITSTATUS(status));
+                    std::string during = c.current >= 0 ? " during run " + to_string(key_at(static_cast<std::size_t>(c.current))) : "";
+                    record_error("worker process " + std::to_string(c.pid) + " " + how + during);
+                }
+            }
+        }
+        if (stop_requested()) ctl->stop = 1;
+        consume(batch, open == 0);
+    }
+    ctl->~SharedControl();
+    ::munmap(mem, sizeof(SharedControl));
 }
 
 bool same_result(const dock::run_result_t& a, const dock::run_result_t& b) {
@@ -929,81 +1150,33 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
     jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(pending.size(), 1)));
 
     std::mutex mu;
-    std::condition_variable cv;
-    std::deque<dock::run_result_t> queue;
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> abort{false};
     std::string run_error;
-    std::size_t workers_left = pending.empty() ? 0 : jobs;
+    std::atomic<bool> abort{false};
     std::size_t relog_mismatch = 0;
-
-    auto stop_requested = [&]() {
-        return abort.load() || (options.stop != nullptr && options.stop->load());
-    };
     auto record_error = [&](const std::string& what) {
         std::lock_guard<std::mutex> g(mu);
         if (run_error.empty()) run_error = what;
         abort = true;
     };
-    auto worker = [&]() {
-        bool ready = true;
-        if (options.thread_init) {
-            try {
-                options.thread_init();
-            } catch (const std::exception& e) {
-                record_error(std::string("worker thread set-up: ") + e.what());
-                ready = false;
-            }
+    auto stop_requested = [&]() {
+        return abort.load() || (options.stop != nullptr && options.stop->load());
+    };
+    // Runs pending[n] (and, for --log-failures, repeats a failed run with its event log). Throws
+    // what the run function throws, or when the result's identity is not the one asked for.
+    auto execute = [&](std::size_t n, bool* relog_differs) {
+        const WorkItem& w = work[pending[n]];
+        RunSpec spec = make_run_spec(request, w);
+        if (logged.count(w.key) != 0) spec.log_path = run_log_path(options.out_dir, w.key);
+        dock::run_result_t r = run(spec);
+        if (key_of(r) != w.key) throw std::runtime_error("the run function returned run " + to_string(key_of(r)));
+        if (options.log_failures && r.outcome != static_cast<int8_t>(Outcome::Docked) && spec.log_path.empty()) {
+            spec.log_path = run_log_path(options.out_dir, w.key);
+            *relog_differs = !same_result(r, run(spec));
         }
-        while (ready && !stop_requested()) {
-            std::size_t n = next.fetch_add(1);
-            if (n >= pending.size()) break;
-            const WorkItem& w = work[pending[n]];
-            RunSpec spec = make_run_spec(request, w);
-            if (logged.count(w.key) != 0) spec.log_path = run_log_path(options.out_dir, w.key);
-            try {
-                dock::run_result_t r = run(spec);
-                if (key_of(r) != w.key) {
-                    throw std::runtime_error("the run function returned run " + to_string(key_of(r)));
-                }
-                if (options.log_failures && r.outcome != static_cast<int8_t>(Outcome::Docked) && spec.log_path.empty()) {
-                    spec.log_path = run_log_path(options.out_dir, w.key);
-                    dock::run_result_t again = run(spec);
-                    if (!same_result(r, again)) {
-                        std::lock_guard<std::mutex> g(mu);
-                        ++relog_mismatch;
-                    }
-                }
-                std::lock_guard<std::mutex> g(mu);
-                queue.push_back(std::move(r));
-            } catch (const std::exception& e) {
-                record_error("run " + to_string(w.key) + ": " + e.what());
-            } catch (...) {
-                record_error("run " + to_string(w.key) + ": unknown exception");
-            }
-            cv.notify_one();
-        }
-        if (options.thread_cleanup) {
-            try {
-                options.thread_cleanup();
-            } catch (const std::exception& e) {
-                record_error(std::string("worker thread clean-up: ") + e.what());
-            }
-        }
-        {
-            std::lock_guard<std::mutex> g(mu);
-            --workers_left;
-        }
-        cv.notify_one();
+        return r;
     };
 
-    std::vector<std::thread> threads;
-    if (!pending.empty()) {
-        threads.reserve(jobs);
-        for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    }
-
-    // This thread is the one writer: results go to the log in completion order.
+    // The writer: results go to the log in completion order, a batch at a time, then fsync.
     const auto t_runs = Clock::now();
     auto last_print = t_runs - std::chrono::hours(1);
     const auto print_every = options.progress_tty ? std::chrono::milliseconds(250) : std::chrono::milliseconds(10000);
@@ -1026,35 +1199,91 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
         }
         out->flush();
     };
-    {
+    auto consume = [&](const std::vector<dock::run_result_t>& batch, bool finished) {
+        if (io_error.empty() && !batch.empty()) {
+            try {
+                for (const dock::run_result_t& r : batch) writer.write(r);
+                writer.sync();
+                summary.executed += batch.size();
+                for (const dock::run_result_t& r : batch) ++summary.outcomes[r.outcome];
+            } catch (const std::exception& e) {
+                io_error = e.what();
+                abort = true;
+            }
+        }
+        auto now = Clock::now();
+        if (now - last_print >= print_every && !finished) {
+            progress_line(false);
+            last_print = now;
+        }
+    };
+
+    if (pending.empty()) {
+        // nothing to run
+    } else if (options.workers == WorkerMode::Threads) {
+        std::condition_variable cv;
+        std::vector<dock::run_result_t> queue;
+        std::atomic<std::size_t> next{0};
+        std::size_t workers_left = jobs;
+        auto worker = [&]() {
+            bool ready = true;
+            if (options.thread_init) {
+                try {
+                    options.thread_init();
+                } catch (const std::exception& e) {
+                    record_error(std::string("worker set-up: ") + e.what());
+                    ready = false;
+                }
+            }
+            while (ready && !stop_requested()) {
+                std::size_t n = next.fetch_add(1);
+                if (n >= pending.size()) break;
+                try {
+                    bool differs = false;
+                    dock::run_result_t r = execute(n, &differs);
+                    std::lock_guard<std::mutex> g(mu);
+                    relog_mismatch += differs ? 1 : 0;
+                    queue.push_back(std::move(r));
+                } catch (const std::exception& e) {
+                    record_error("run " + to_string(work[pending[n]].key) + ": " + e.what());
+                } catch (...) {
+                    record_error("run " + to_string(work[pending[n]].key) + ": unknown exception");
+                }
+                cv.notify_one();
+            }
+            if (options.thread_cleanup) {
+                try {
+                    options.thread_cleanup();
+                } catch (const std::exception& e) {
+                    record_error(std::string("worker clean-up: ") + e.what());
+                }
+            }
+            {
+                std::lock_guard<std::mutex> g(mu);
+                --workers_left;
+            }
+            cv.notify_one();
+        };
+        std::vector<std::thread> threads;
+        threads.reserve(jobs);
+        for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(worker);
         std::unique_lock<std::mutex> lk(mu);
         while (true) {
             cv.wait_for(lk, std::chrono::milliseconds(250), [&] { return !queue.empty() || workers_left == 0; });
-            std::deque<dock::run_result_t> batch;
+            std::vector<dock::run_result_t> batch;
             batch.swap(queue);
             bool finished = workers_left == 0;
             lk.unlock();
-            if (io_error.empty() && !batch.empty()) {
-                try {
-                    for (const dock::run_result_t& r : batch) writer.write(r);
-                    writer.sync();
-                    summary.executed += batch.size();
-                    for (const dock::run_result_t& r : batch) ++summary.outcomes[r.outcome];
-                } catch (const std::exception& e) {
-                    io_error = e.what();
-                    abort = true;
-                }
-            }
-            auto now = Clock::now();
-            if (now - last_print >= print_every && !finished) {
-                progress_line(false);
-                last_print = now;
-            }
+            consume(batch, finished);
             lk.lock();
             if (finished && queue.empty()) break;
         }
+        lk.unlock();
+        for (std::thread& t : threads) t.join();
+    } else {
+        run_in_processes(jobs, pending.size(), options, execute, [&](std::size_t n) { return work[pending[n]].key; },
+                         consume, record_error, stop_requested, &relog_mismatch);
     }
-    for (std::thread& t : threads) t.join();
     if (!pending.empty()) progress_line(true);
     if (!io_error.empty()) throw std::runtime_error(io_error);
     if (relog_mismatch > 0 && out) {
@@ -1093,7 +1322,9 @@ const char* const kUsage =
     "                       'protocol' (default: -0.4:0.4:0.1) [m/s]; alias --currents\n"
     "  --grid-u SPEC        the u_c axis only;  --grid-v SPEC  the v_c axis only\n"
     "  --start X,Y,HDG      start pose in {D}: x [m], y [m], heading [deg] (default -300,0,0)\n"
-    "  --jobs N             worker threads (default: the machine's cores)\n"
+    "  --jobs N             workers (default: the machine's cores)\n"
+    "  --workers MODE       'processes' (default: forked workers; safe with ODE's process-wide\n"
+    "                       state) or 'threads' (a thread pool; the run function must be thread-safe)\n"
     "  --log-failures       write a full event log DIR/runs/<run>.lcmlog for every run that does\n"
     "                       not dock (the run is repeated with the log; results are deterministic)\n"
     "  --log-run KEY        write a full event log of run KEY = level:method:current_index:trial\n"
@@ -1120,10 +1351,11 @@ struct UsageError : std::invalid_argument {
 }  // namespace
 
 int sweep_main(int argc, char** argv, const RunFunction& run_function, std::function<void()> thread_init,
-               std::function<void()> thread_cleanup) {
+               std::function<void()> thread_cleanup, WorkerMode default_workers) {
     SweepRequest request = protocol_request();
     request.trials = 0;
     SweepOptions options;
+    options.workers = default_workers;
     options.log = &std::cerr;
     bool full = false;
     bool quiet = false;
@@ -1223,6 +1455,9 @@ int sweep_main(int argc, char** argv, const RunFunction& run_function, std::func
                 long long n = 0;
                 if (!parse_int(v, 1, 1024, &n)) throw UsageError("--jobs: '" + v + "' is not an integer 1..1024");
                 options.jobs = static_cast<unsigned>(n);
+            } else if (arg == "--workers") {
+                std::string v = take();
+                wrap([&] { options.workers = parse_worker_mode(v); });
             } else if (arg == "--log-failures") {
                 flag();
                 options.log_failures = true;
@@ -1294,9 +1529,10 @@ int sweep_main(int argc, char** argv, const RunFunction& run_function, std::func
     }
     char line[400];
     std::snprintf(line, sizeof line,
-                  "dock-sweep: %zu/%zu runs finished (%zu resumed, %zu run now) in %.1f s wall, %.2f runs/s, %u jobs",
+                  "dock-sweep: %zu/%zu runs finished (%zu resumed, %zu run now) in %.1f s wall, %.2f runs/s, %u %s",
                   s.resumed + s.executed, s.total, s.resumed, s.executed, s.wall_time_s, s.runs_per_s,
-                  options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
+                  options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()),
+                  options.workers == WorkerMode::Threads ? "threads" : "processes");
     std::cerr << line << (outcomes.empty() ? "" : "; " + outcomes) << "\n";
     if (!s.error.empty()) {
         std::cerr << "dock-sweep: stopped on an error: " << s.error << "\n";

@@ -87,10 +87,16 @@ for _ in $(seq 1 6000); do
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.02
 done
+workers=$(pgrep -P "$pid" || true)  # the worker processes (dock-sweep's default --workers processes)
 kill -KILL "$pid" 2>/dev/null || fail "the sweep ended before it could be killed (raise --throttle-ms)"
 rc=0
-wait "$pid" || rc=$?
+wait "$pid" 2>/dev/null || rc=$?
 [[ $rc -eq 137 ]] || fail "killed sweep exited with $rc, want 137 (SIGKILL)"
+# the workers die with the sweep (PR_SET_PDEATHSIG): none may keep running
+for w in $workers; do
+  for _ in $(seq 1 250); do kill -0 "$w" 2>/dev/null || break; sleep 0.02; done
+  kill -0 "$w" 2>/dev/null && fail "worker process $w survived the killed sweep"
+done
 n_killed=$(count "$work/kill/results.lcmlog")
 if [[ $n_killed -lt 1 || $n_killed -ge $total ]]; then
   fail "killed sweep left $n_killed of $total results; the kill must land half-way (adjust --throttle-ms)"
@@ -98,7 +104,7 @@ fi
 size_killed=$(stat -c %s "$work/kill/results.lcmlog")
 # tear the tail as a kill inside a write would: append the first 100 bytes of an event
 head -c 100 "$work/kill/results.lcmlog" >>"$work/kill/results.lcmlog"
-echo "killed: $n_killed of $total results on disk ($size_killed bytes), torn tail of 100 bytes appended"
+echo "killed: $n_killed of $total results on disk ($size_killed bytes), $(echo $workers | wc -w) worker processes gone, torn tail of 100 bytes appended"
 
 # 3. resume with the same command (no throttle)
 "$bin" --out "$work/kill" "${sweep[@]}" 2>"$work/resume.err" || fail "resume failed"

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <lcm/eventlog.h>
@@ -64,10 +65,12 @@ SweepRequest small_request() {
     return r;
 }
 
-sil::SweepOptions quiet_options(const std::string& dir, unsigned jobs = 2) {
+sil::SweepOptions quiet_options(const std::string& dir, unsigned jobs = 2,
+                                sil::WorkerMode mode = sil::WorkerMode::Threads) {
     sil::SweepOptions o;
     o.out_dir = dir;
     o.jobs = jobs;
+    o.workers = mode;
     o.log = nullptr;
     return o;
 }
@@ -704,13 +707,97 @@ START_TEST(test_run_error_stops_and_resumes) {
 END_TEST
 
 START_TEST(test_thread_init_failure) {
+    for (sil::WorkerMode mode : {sil::WorkerMode::Threads, sil::WorkerMode::Processes}) {
+        TmpDir tmp;
+        sil::SweepOptions o = quiet_options(tmp.sub("s"), 2, mode);
+        o.thread_init = [] { throw std::runtime_error("no ODE"); };
+        sil::SweepSummary s = sil::run_sweep(small_request(), o, fake_run);
+        ck_assert_str_eq(s.error.c_str(), "worker set-up: no ODE");
+        ck_assert_int_eq(s.executed, 0);
+        ck_assert_int_eq(s.remaining, 72);
+    }
+}
+END_TEST
+
+// ---- worker processes -----------------------------------------------------------------------
+
+START_TEST(test_processes_full_sweep) {
     TmpDir tmp;
-    sil::SweepOptions o = quiet_options(tmp.sub("s"), 2);
-    o.thread_init = [] { throw std::runtime_error("no ODE"); };
-    sil::SweepSummary s = sil::run_sweep(small_request(), o, fake_run);
-    ck_assert_str_eq(s.error.c_str(), "worker thread set-up: no ODE");
-    ck_assert_int_eq(s.executed, 0);
-    ck_assert_int_eq(s.remaining, 72);
+    const std::string dir = tmp.sub("p");
+    SweepRequest r = small_request();
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir, 3, sil::WorkerMode::Processes), fake_run);
+    ck_assert_msg(s.error.empty(), "%s", s.error.c_str());
+    ck_assert_int_eq(s.executed, 72);
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));
+    std::vector<LogEvent> ev = read_with_lcm(dir + "/results.lcmlog");
+    for (std::size_t i = 0; i < ev.size(); ++i) ck_assert_int_eq(ev[i].eventnum, static_cast<int64_t>(i));
+    // the per-run logs are written by the workers
+    sil::SweepOptions o = quiet_options(tmp.sub("logs"), 2, sil::WorkerMode::Processes);
+    o.log_runs = {RunKey{1, 5, 3, 0}};
+    s = sil::run_sweep(r, o, fake_run);
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert_int_eq(read_with_lcm(sil::run_log_path(tmp.sub("logs"), RunKey{1, 5, 3, 0})).size(), 1);
+}
+END_TEST
+
+START_TEST(test_processes_stop_and_resume) {
+    TmpDir tmp;
+    const std::string dir = tmp.sub("p");
+    SweepRequest r = small_request();
+    auto slow = [](const sil::RunSpec& s) {
+        usleep(5000);  // 5 ms a run: 72 runs on 2 workers take about 0.2 s
+        return fake_run(s);
+    };
+    std::atomic<bool> stop{false};
+    std::thread stopper([&] {  // asks the sweep to stop once results are on disk
+        for (int i = 0; i < 2000 && !stop; ++i) {
+            std::error_code ec;
+            if (fs::exists(dir + "/results.lcmlog") && fs::file_size(dir + "/results.lcmlog", ec) > 0) stop = true;
+            usleep(1000);
+        }
+    });
+    sil::SweepOptions o = quiet_options(dir, 2, sil::WorkerMode::Processes);
+    o.stop = &stop;
+    sil::SweepSummary s = sil::run_sweep(r, o, slow);
+    stopper.join();
+    ck_assert(s.error.empty());
+    ck_assert(s.stopped);
+    ck_assert_int_gt(s.executed, 0);
+    ck_assert_int_lt(s.executed, 72);
+    const std::size_t first = s.executed;
+    o.stop = nullptr;
+    s = sil::run_sweep(r, o, slow);
+    ck_assert_int_eq(s.resumed, first);
+    ck_assert_int_eq(s.executed, 72 - first);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));
+}
+END_TEST
+
+START_TEST(test_processes_worker_crash) {
+    // a run that crashes its worker process (here: abort) is reported with the run's identity;
+    // the other results stay written and a resume completes the sweep
+    TmpDir tmp;
+    const std::string dir = tmp.sub("p");
+    SweepRequest r = small_request();
+    auto crashing = [](const sil::RunSpec& s) {
+        if (s.level == 1 && s.method_id == 5 && s.current_index == 2 && s.trial == 1) std::abort();
+        return fake_run(s);
+    };
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(dir, 2, sil::WorkerMode::Processes), crashing);
+    ck_assert_msg(s.error.find("was killed by signal 6 during run 1:touchdown:2:1") != std::string::npos, "%s",
+                  s.error.c_str());
+    ck_assert_int_gt(s.remaining, 0);
+    auto throwing = [](const sil::RunSpec& s) {
+        if (s.level == 3 && s.trial == 2) throw std::invalid_argument("bad spec");
+        return fake_run(s);
+    };
+    s = sil::run_sweep(r, quiet_options(tmp.sub("q"), 2, sil::WorkerMode::Processes), throwing);
+    ck_assert_msg(s.error.find(": bad spec") != std::string::npos && s.error.find("run 3:") == 0, "error '%s' executed %zu resumed %zu remaining %zu", s.error.c_str(), s.executed, s.resumed, s.remaining);
+    s = sil::run_sweep(r, quiet_options(dir, 2, sil::WorkerMode::Processes), fake_run);
+    ck_assert(s.error.empty());
+    ck_assert_int_eq(s.remaining, 0);
+    ck_assert(result_set(dir + "/results.lcmlog") == expected_set(r));
 }
 END_TEST
 
@@ -834,6 +921,7 @@ START_TEST(test_cli_errors) {
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--log-run", "1:pgcc:0"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--log-failures=yes"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--trials"}), 2);                          // missing value
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--workers", "fibers"}), 2);
     ck_assert(!fs::exists(dir));  // nothing was created by a refused command
 }
 END_TEST
@@ -895,6 +983,9 @@ static Suite* sweep_suite() {
         {"foreign_run_in_log", test_foreign_run_in_log},
         {"run_error_stops_and_resumes", test_run_error_stops_and_resumes},
         {"thread_init_failure", test_thread_init_failure},
+        {"processes_full_sweep", test_processes_full_sweep},
+        {"processes_stop_and_resume", test_processes_stop_and_resume},
+        {"processes_worker_crash", test_processes_worker_crash},
         {"progress_and_messages", test_progress_and_messages},
         {"per_run_logs", test_per_run_logs},
         {"directory_lock", test_directory_lock},

@@ -136,17 +136,26 @@ void truncate_file(const std::string& path, std::int64_t bytes);
 
 using RunFunction = std::function<dock::run_result_t(const RunSpec&)>;
 
+/// How the runs are spread over the cores.
+enum class WorkerMode {
+    Threads,   ///< a std::thread pool in this process (the run function must be thread-safe)
+    Processes, ///< forked worker processes, each with its own copy of every library's global state
+};
+/// "threads" / "processes"; throws std::invalid_argument otherwise.
+WorkerMode parse_worker_mode(const std::string& text);
+
 struct SweepOptions {
     std::string out_dir;                   ///< results directory (created when missing)
-    unsigned jobs = 0;                     ///< worker threads; 0: std::thread::hardware_concurrency()
+    unsigned jobs = 0;                     ///< workers; 0: std::thread::hardware_concurrency()
+    WorkerMode workers = WorkerMode::Threads; ///< threads or forked processes
     bool force_new = false;                ///< move an existing manifest/log aside and start over
     bool log_failures = false;             ///< re-run failed runs with a full event log (runs/)
     std::vector<RunKey> log_runs;          ///< runs to execute with a full event log (runs/)
     std::ostream* log = nullptr;           ///< messages and the progress line; nullptr: silent
     bool progress_line = true;             ///< print the progress line (runs done/total, rate, ETA)
     bool progress_tty = false;             ///< rewrite one line with '\r' up to 4x/s (else a line per 10 s)
-    std::function<void()> thread_init;     ///< called first by each worker thread (e.g. ODE)
-    std::function<void()> thread_cleanup;  ///< called last by each worker thread
+    std::function<void()> thread_init;     ///< called first by each worker (thread or process), e.g. ODE
+    std::function<void()> thread_cleanup;  ///< called last by each worker
     const std::atomic<bool>* stop = nullptr; ///< when it turns true: finish running runs, stop
 };
 
@@ -178,7 +187,8 @@ std::string run_log_path(const std::string& out_dir, const RunKey& key);
 /// The dock-sweep command line (shared by the real program and the test program built with a
 /// fake run function). Returns the process exit code: 0 all runs finished, 1 run error or
 /// interrupted, 2 usage error, 3 manifest mismatch or I/O error.
+/// default_workers: the --workers default of the program.
 int sweep_main(int argc, char** argv, const RunFunction& run, std::function<void()> thread_init = {},
-               std::function<void()> thread_cleanup = {});
+               std::function<void()> thread_cleanup = {}, WorkerMode default_workers = WorkerMode::Processes);
 
 }  // namespace sil
