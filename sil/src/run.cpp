@@ -333,8 +333,10 @@ dock::run_result_t run_one(const RunSpec& spec) {
     Plant plant;
     const StationParams& station = plant.station().params();
     const VehicleParams& vehicle = plant.vehicle_params();
+    // The nominal start (before the Level 1 perturbation of at most 0.5 m) must put the nose at
+    // least 0.5 m in front of the mouth plane, so that every trial starts outside the funnel.
     const double nose_limit_x = station.mouth_x_m - 0.5;
-    if (x0 + 0.5 * vehicle.length_m > nose_limit_x) {
+    if (spec.start_x_m + 0.5 * vehicle.length_m > nose_limit_x) {
         throw std::invalid_argument("RunSpec: the start must put the nose at least 0.5 m in front of the mouth plane (x <= " +
                                     std::to_string(nose_limit_x - 0.5 * vehicle.length_m) + " m)");
     }
