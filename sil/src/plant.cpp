@@ -75,6 +75,9 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
     if (opt_.near_substeps < 1 || opt_.near_substeps > 100) {
         throw std::invalid_argument("PlantOptions: near_substeps must be 1..100");
     }
+    if (!(std::isfinite(opt_.slow_speed_mps) && opt_.slow_speed_mps >= 0.0)) {
+        throw std::invalid_argument("PlantOptions: slow_speed_mps must be >= 0");
+    }
     if (!(std::isfinite(opt_.near_margin_m) && opt_.near_margin_m >= 0.0)) {
         throw std::invalid_argument("PlantOptions: near_margin_m must be >= 0");
     }
@@ -265,7 +268,12 @@ void Plant::step(double dt_s, const std::array<double, 3>& setpoints) {
         }
     }
     const bool near = opt_.collisions && near_station();
-    const int nsub = near ? opt_.near_substeps : 1;
+    int nsub = 1;
+    if (near) {
+        const dReal* v = dBodyGetLinearVel(body_);
+        const double speed2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        nsub = (speed2 > opt_.slow_speed_mps * opt_.slow_speed_mps) ? opt_.near_substeps : 1;
+    }
     const double h = dt_s / nsub;
     Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
     int max_contacts = 0;

@@ -68,7 +68,8 @@ struct PlantInitialState {
 
 struct PlantOptions {
     bool collisions = true;          ///< collide the hull with the station when near it
-    int near_substeps = 2;           ///< sub-steps per plant step near the station [count]
+    int near_substeps = 2;           ///< sub-steps per plant step near the station when moving fast [count]
+    double slow_speed_mps = 0.3;     ///< near the station but slower than this over ground: one sub-step [m/s]
     double near_margin_m = 0.5;      ///< extra reach of the bounding test [m]
     int max_contacts = 16;           ///< hull-funnel contact points per sub-step (1..60; + up to 4 on the end stop) [count]
 };

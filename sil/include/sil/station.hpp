@@ -28,7 +28,7 @@ struct StationParams {
     double bounce = 0.1;              ///< restitution [1] (assumption: soft POM rails)
     double bounce_min_vel_mps = 0.05; ///< no bounce below this approach speed [m/s]
     double soft_erp = 0.2;            ///< contact error reduction [1]
-    double soft_cfm = 1e-6;           ///< contact constraint force mixing [m/N-ish]
+    double soft_cfm = 1e-5;           ///< contact constraint force mixing (regularises redundant contacts) [ODE units]
 };
 
 /// Throws std::invalid_argument naming the first bad field.
