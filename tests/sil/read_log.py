@@ -1,10 +1,12 @@
-"""Reads a dock-sim event log back with Python's lcm.EventLog (the analysis tools' reader).
+"""Reads a dock-sim event log back with Python's lcm.EventLog (the analysis tools' reader) and
+plays it with lcm-logplayer (onto a private memq:// URL: no network).
 
 usage: read_log.py DOCK_SIM LCMTYPES_PYTHON_DIR WORK_DIR
 Runs one short Level 2 run with --log, then checks: the file opens with lcm.EventLog, the
 timestamps are simulated time (start at 0, non-decreasing, the last equals sim_time), every
 channel of the loop is present, RUN_RESULT is the last event and decodes with the generated
-dock.run_result_t to the outcome dock-sim printed. Exit 0 on success, 1 with a message otherwise.
+dock.run_result_t to the outcome dock-sim printed; lcm-logplayer -v plays every event, RUN_RESULT
+last. Exit 0 on success, 1 with a message otherwise.
 """
 import os
 import subprocess
@@ -30,10 +32,13 @@ def main():
                          capture_output=True, text=True)
     if out.returncode != 0:
         fail("dock-sim exit %d: %s" % (out.returncode, out.stderr))
+    player = os.path.join(os.path.dirname(os.path.dirname(lcm.__file__)), "bin", "lcm-logplayer")
     try:
         log = lcm.EventLog(path, "r")
         events = [(e.timestamp, e.channel, e.data) for e in log]
         log.close()
+        played = subprocess.run([player, "-v", "-s", "10000", "-l", "memq://", path], capture_output=True,
+                                text=True, timeout=120)
     finally:
         if os.path.exists(path):
             os.remove(path)
@@ -59,6 +64,13 @@ def main():
         fail("RUN_RESULT stamped %d, sim_time_s %.6f" % (t_last, r.sim_time_s))
     if r.wall_time_s != 0.0:
         fail("wall_time_s %r with --zero-wall-time" % r.wall_time_s)
+    lines = [ln for ln in played.stdout.splitlines() if " Channel " in ln]
+    if played.returncode != 0:
+        fail("lcm-logplayer exit %d: %s" % (played.returncode, played.stderr))
+    if len(lines) != len(events):
+        fail("lcm-logplayer played %d events, lcm.EventLog read %d" % (len(lines), len(events)))
+    if "RUN_RESULT" not in lines[-1]:
+        fail("lcm-logplayer's last event: %s" % lines[-1])
     print("read_log.py: %d events, %d channels, outcome %s" % (len(events), len(channels), r.outcome_name))
 
 
