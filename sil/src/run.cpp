@@ -609,7 +609,10 @@ dock::run_result_t run_one(const RunSpec& spec) {
         prev = truth;
     }
 
-    const PlantTruth& end = plant.truth();
+    // The end state; after a divergence, the last finite one.
+    const PlantTruth& last = plant.truth();
+    const bool last_finite = std::isfinite(last.pos_m[0]) && std::isfinite(last.pos_m[1]) && std::isfinite(last.rpy_rad[2]);
+    const PlantTruth& end = last_finite ? last : prev;
     r.outcome = static_cast<int8_t>(outcome);
     r.outcome_name = outcome_name(outcome);
     r.thruster_impulse_ns = impulse;
