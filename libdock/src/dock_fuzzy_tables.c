@@ -81,6 +81,17 @@ dock_status_t dock_fuzzy_table_rule(int32_t section, const dock_fuzzy_rule_t **r
     return st;
 }
 
+dock_status_t dock_fuzzy_table_rules(const dock_fuzzy_rule_t **rules)
+{
+    dock_status_t st = DOCK_OK;
+    if (rules == NULL) {
+        st = DOCK_E_NULL;
+    } else {
+        *rules = k_rules;
+    }
+    return st;
+}
+
 dock_status_t dock_fuzzy_table_eval(int32_t section, float along_range_m, float cross_range_m,
                                     float *heading_rad, float *speed_factor)
 {

@@ -71,6 +71,13 @@ typedef struct {
 dock_status_t dock_fuzzy_table_rule(int32_t section, const dock_fuzzy_rule_t **rule);
 
 /**
+ * The whole rule table (for loops that visit every section without a call per rule).
+ * @param rules out: pointer to DOCK_FUZZY_NUM_SECTIONS constant rules, [k-1] for section k
+ * @return DOCK_OK; DOCK_E_NULL.
+ */
+dock_status_t dock_fuzzy_table_rules(const dock_fuzzy_rule_t **rules);
+
+/**
  * Evaluates the consequent of section k at (AR, CR): psi_k (not wrapped) and u_k / u_dock.
  * CR and AR are saturated at +-DOCK_FUZZY_RULE_INPUT_LIMIT_M first.
  * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_RANGE (bad section); DOCK_E_INPUT_NONFINITE
