@@ -107,6 +107,12 @@ START_TEST(errors)
     const dock_fuzzy_rule_t *r = NULL;
     float h = 123.0f;
     float f = 456.0f;
+    const dock_fuzzy_rule_t *all = NULL;
+    ck_assert_int_eq(dock_fuzzy_table_rules(NULL), DOCK_E_NULL);
+    ck_assert_int_eq(dock_fuzzy_table_rules(&all), DOCK_OK);
+    ck_assert_int_eq(dock_fuzzy_table_rule(15, &r), DOCK_OK);
+    ck_assert_ptr_eq(r, &all[14]); /* the array is indexed [k-1] for section k */
+    r = NULL;
     ck_assert_int_eq(dock_fuzzy_table_rule(1, NULL), DOCK_E_NULL);
     ck_assert_int_eq(dock_fuzzy_table_rule(0, &r), DOCK_E_PARAM_RANGE);
     ck_assert_int_eq(dock_fuzzy_table_rule(16, &r), DOCK_E_PARAM_RANGE);

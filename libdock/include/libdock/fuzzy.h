@@ -18,9 +18,10 @@
  * Sections: corridor 1 (far), 2 (mid), 3 (near); lateral in front 13/15 (far), 6/5 (mid),
  * 10/11 (near) for CR > 0 / CR < 0; behind 8/9 (shadow), 7/4 (beside), 12/14 (wide).
  *
- * Output: heading = weighted mean of the rule headings, taken as the dominant rule's heading
- * plus the weighted mean of the wrapped differences to it (correct across +-180 deg, no
- * trigonometry); surge = u_dock * sum w_k f_k (Table 2), clamped to [0, surge_max_mps]. The law
+ * Output: heading = weighted mean of the rule headings, taken as the heading of the first firing
+ * rule plus the weighted mean of the wrapped differences to it (correct across +-180 deg, no
+ * trigonometry; the same result for any firing rule as reference while the firing rules lie
+ * within 180 deg of each other); surge = u_dock * sum w_k f_k (Table 2), clamped to [0, surge_max_mps]. The law
  * does not use the current (survey: it guarantees the docking speed, not the heading).
  * mode = DOCK_MODE_FUZZY_SECTION_BASE + dominant section (lowest index on a tie).
  */
