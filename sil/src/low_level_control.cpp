@@ -115,7 +115,8 @@ LowLevelControl::LowLevelControl(const LowLevelControlParams& p) : p_(p) {
     require(finite_pos(p.surge_ref_max_mps), "surge_ref_max_mps must be finite and > 0");
     require(std::isfinite(p.depth_ref_m), "depth_ref_m must be finite");
     require(finite_nonneg(p.depth_kp_n_per_m) && finite_nonneg(p.depth_ki_n_per_ms) &&
-                finite_nonneg(p.depth_kd_n_s_per_m) && finite_nonneg(p.depth_i_limit_n),
+                finite_nonneg(p.depth_kd_n_s_per_m) && finite_nonneg(p.depth_i_limit_n) &&
+                finite_nonneg(p.depth_rate_filter_s),
             "depth gains and integral limit must be finite and >= 0");
     require(finite_nonneg(p.surge_drag_lin_n_s_per_m) && finite_nonneg(p.surge_drag_quad_n_s2_per_m2) &&
                 finite_nonneg(p.yaw_drag_lin_nm_s) && finite_nonneg(p.yaw_drag_quad_nm_s2) &&
@@ -133,6 +134,7 @@ void LowLevelControl::reset() {
     surge_ref_ = 0.0;
     surge_int_ = 0.0;
     depth_int_ = 0.0;
+    depth_rate_ = 0.0;
     prev_depth_ = 0.0;
     has_prev_ = false;
 }
@@ -190,7 +192,8 @@ dock::thruster_cmd_t LowLevelControl::step(int64_t utime, double heading_ref_rad
 
     // Depth hold: buoyancy feed-forward + PID (derivative on the measured depth).
     const double z = nav.z_m;
-    const double z_rate = has_prev_ ? (z - prev_depth_) / dt : 0.0;
+    const double z_rate_raw = has_prev_ ? (z - prev_depth_) / dt : 0.0;
+    const double z_rate = depth_rate_ + dt / (p_.depth_rate_filter_s + dt) * (z_rate_raw - depth_rate_);
     const double e_z = p_.depth_ref_m - z;
     const double depth_int_lim = (p_.depth_ki_n_per_ms > 0.0) ? p_.depth_i_limit_n / p_.depth_ki_n_per_ms : 0.0;
     const double depth_int_new = clampd(depth_int_ + e_z * dt, -depth_int_lim, depth_int_lim);
@@ -219,6 +222,7 @@ dock::thruster_cmd_t LowLevelControl::step(int64_t utime, double heading_ref_rad
     yaw_rate_ref_ = r_ref;
     surge_ref_ = u_ref;
     prev_depth_ = z;
+    depth_rate_ = z_rate;
     has_prev_ = true;
 
     cmd.setpoint[0] = p_.surge_map.setpoint_for(thrust[0], ur_est);

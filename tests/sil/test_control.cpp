@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sil/low_level_control.hpp"
+#include "sil/rng.hpp"
 
 namespace {
 
@@ -274,6 +275,43 @@ START_TEST(test_yaw_priority) {
 }
 END_TEST
 
+// Depth hold with the depth sensor's noise (sigma 0.02 m, docs/parameters-sensing.md) on the
+// estimate: the low-passed depth rate keeps the heave setpoint calm (sd below 0.1 around its
+// buoyancy trim of about sqrt(5.5 / 100.2) = 0.23) and the true depth within a few cm.
+START_TEST(test_depth_with_noise) {
+    sil::LowLevelControlParams p;
+    sil::LowLevelControl ctl(p);
+    TestVehicle v;
+    v.u = 1.0;
+    sil::Rng rng(12345, 99);
+    const double dt_sim = 0.001;
+    const int sub = static_cast<int>(std::lround(p.dt_s / dt_sim));
+    double sum = 0.0;
+    double sum2 = 0.0;
+    double zmax = 0.0;
+    int n = 0;
+    for (int k = 0; k < 1200; ++k) {  // 120 s
+        dock::nav_estimate_t e = v.nav(k * 100000);
+        e.z_m += rng.normal(0.0, 0.02);
+        const dock::thruster_cmd_t cmd = ctl.step(k * 100000, 0.0, 1.0, e);
+        if (k >= 300) {
+            sum += cmd.setpoint[2];
+            sum2 += cmd.setpoint[2] * cmd.setpoint[2];
+            zmax = std::fmax(zmax, std::fabs(v.z));
+            ++n;
+        }
+        for (int i = 0; i < sub; ++i) {
+            v.step(cmd.setpoint, dt_sim);
+        }
+    }
+    const double mean = sum / n;
+    const double sd = std::sqrt(std::fmax(0.0, sum2 / n - mean * mean));
+    ck_assert_double_lt(sd, 0.1);
+    ck_assert_double_eq_tol(mean, 0.21, 0.05);  // the test model's buoyancy is 4.4 N: sqrt(4.4 / 100.2) = 0.21
+    ck_assert_double_lt(zmax, 0.05);
+}
+END_TEST
+
 START_TEST(test_bad_input_and_params) {
     sil::LowLevelControlParams p;
     sil::LowLevelControl ctl(p);
@@ -328,6 +366,7 @@ int main() {
     tcase_add_test(tc_loop, test_surge_and_depth_settle);
     tcase_add_test(tc_loop, test_no_windup_when_stuck);
     tcase_add_test(tc_loop, test_yaw_priority);
+    tcase_add_test(tc_loop, test_depth_with_noise);
     suite_add_tcase(s, tc_loop);
     SRunner* sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

@@ -57,9 +57,11 @@ struct LowLevelControlParams {
 
     // depth hold with the heave thruster (PID + buoyancy feed-forward)
     double depth_ref_m = 0.0;               ///< depth of the station axis [m]
-    double depth_kp_n_per_m = 60.0;         ///< [N/m]
-    double depth_ki_n_per_ms = 6.0;         ///< [N/(m s)]
-    double depth_kd_n_s_per_m = 90.0;       ///< [N s/m] on the measured depth rate
+    double depth_kp_n_per_m = 30.0;         ///< [N/m]
+    double depth_ki_n_per_ms = 3.0;         ///< [N/(m s)]
+    double depth_kd_n_s_per_m = 60.0;       ///< [N s/m] on the low-passed depth rate
+    double depth_rate_filter_s = 1.0;       ///< time constant of the first-order low-pass on the depth rate
+                                            ///< (the estimate carries no heave velocity; the depth sensor is noisy) [s]
     double depth_i_limit_n = 15.0;          ///< |ki * integral| limit [N]
 
     // the controller's model of the vehicle (feed-forward and allocation)
@@ -118,6 +120,7 @@ private:
     double surge_ref_ = 0.0;
     double surge_int_ = 0.0;    // integral of the surge error [m]
     double depth_int_ = 0.0;    // integral of the depth error [m s]
+    double depth_rate_ = 0.0;   // low-passed depth rate [m/s]
     double prev_depth_ = 0.0;
     bool has_prev_ = false;
 };
