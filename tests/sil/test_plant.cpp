@@ -4,6 +4,7 @@
 // Golden values are derived by hand in the comments from docs/parameters-plant.md.
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +17,27 @@
 
 // check.h last: it defines a macro named fail that clashes with std::basic_ios::fail.
 #include <check.h>
+
+// Heap counter: this test binary replaces malloc & co. (glibc allows it; libode's calls resolve
+// here too) and counts the calls, to show that a plant step does not allocate.
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+extern "C" void __libc_free(void*);
+static long g_alloc_count = 0;
+extern "C" void* malloc(size_t n) {
+    ++g_alloc_count;
+    return __libc_malloc(n);
+}
+extern "C" void* calloc(size_t a, size_t b) {
+    ++g_alloc_count;
+    return __libc_calloc(a, b);
+}
+extern "C" void* realloc(void* p, size_t n) {
+    ++g_alloc_count;
+    return __libc_realloc(p, n);
+}
+extern "C" void free(void* p) { __libc_free(p); }
 
 namespace {
 
@@ -376,6 +398,32 @@ START_TEST(test_determinism) {
 }
 END_TEST
 
+START_TEST(test_no_heap_per_step) {
+    // Far from the station: no allocation at all. Near it: ODE grows its step arena and contact
+    // joint group during the first contacts of a Plant's life; the same run again after a reset
+    // allocates nothing.
+    sil::Plant p;
+    p.reset(-300.0, 0.0, 0.0, 0.1, 0.0);
+    p.step(kDt, {0.5, 0.5, 0.2});
+    long before = g_alloc_count;
+    for (int i = 0; i < 10000; ++i) {
+        p.step(kDt, {0.5, 0.5, 0.2});
+    }
+    ck_assert_int_eq(g_alloc_count - before, 0);
+    int contacts = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        p.reset(-4.0, 0.3, 0.0, 0.0, 0.0);
+        before = g_alloc_count;
+        for (int i = 0; i < 1500; ++i) {
+            p.step(kDt, {0.8, 0.8, depth_hold(p.truth())});
+            contacts += p.truth().contact_count > 0 ? 1 : 0;
+        }
+    }
+    ck_assert_int_eq(g_alloc_count - before, 0);
+    ck_assert_int_gt(contacts, 100);  // the run did spend time in contact
+}
+END_TEST
+
 // ---------------------------------------------------------------------------------- errors
 
 template <typename E, typename F>
@@ -432,6 +480,7 @@ Suite* plant_suite() {
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_long_random_run_stable);
     tcase_add_test(tc, test_determinism);
+    tcase_add_test(tc, test_no_heap_per_step);
     suite_add_tcase(s, tc);
     tc = tcase_create("errors");
     tcase_add_test(tc, test_bad_input);
