@@ -390,9 +390,12 @@ START_TEST(test_determinism) {
     ck_assert_uint_eq(a.size(), c.size());
     ck_assert_int_eq(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
     ck_assert_int_eq(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+    // 30 values per step (time 1, pos 3, rpy 3, nu 6 + 6, nose 3, rotors 3, thrust 3, then the
+    // contact count at offset 28 and the force at 29).
+    ck_assert_uint_eq(a.size(), 1000u * 30u);
     double contacts = 0.0;
-    for (size_t i = 0; i + 1 < a.size(); i += 39) {
-        contacts += a[i + 37];
+    for (size_t i = 0; i < a.size(); i += 30) {
+        contacts += a[i + 28];
     }
     ck_assert_double_gt(contacts, 0.0);  // the recorded run did touch the station
 }
