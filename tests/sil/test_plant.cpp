@@ -213,6 +213,55 @@ START_TEST(test_pitch_restoring) {
 }
 END_TEST
 
+// Runs at full thrust until steady, kicks the yaw (axis 5) or pitch (axis 4) rate, and returns
+// the largest |rate| and |pitch| in the last 5 s of a 25 s run afterwards.
+std::array<double, 2> after_kick(const sil::VehicleParams& vp, int axis, double kick_radps) {
+    sil::Plant p(vp, sil::StationParams{});
+    sil::PlantInitialState s;
+    s.pos_m = {-500.0, 0.0, 0.0};
+    s.nu_ground = {1.5, 0.0, 0.0, 0.0, 0.0, 0.0};
+    p.reset(s);
+    for (int i = 0; i < 2000; ++i) {
+        p.step(kDt, {1.0, 1.0, depth_hold(p.truth())});
+    }
+    sil::PlantInitialState k;
+    const sil::PlantTruth& t = p.truth();
+    k.pos_m = t.pos_m;
+    k.rpy_rad = t.rpy_rad;
+    for (int j = 0; j < 6; ++j) {
+        k.nu_ground[j] = t.nu_ground[j];
+    }
+    k.nu_ground[axis] += kick_radps;
+    p.reset(k);
+    std::array<double, 2> late{0.0, 0.0};
+    for (int i = 0; i < 2500; ++i) {
+        p.step(kDt, {1.0, 1.0, depth_hold(p.truth())});
+        if (i >= 2000) {
+            late[0] = std::fmax(late[0], std::fabs(p.truth().nu_ground[axis]));
+            late[1] = std::fmax(late[1], std::fabs(p.truth().rpy_rad[1]));
+        }
+    }
+    return late;
+}
+
+START_TEST(test_directional_stability) {
+    // At 1.54 m/s the Munk moment's pitch stiffness (Z_wdot - X_udot) u^2 = 66.24 * 2.37 = 157 N m/rad
+    // exceeds the restoring B BG = 20.6 N m/rad; the stern lift (1.25 x Munk) makes the hull
+    // stable: a 0.3 rad/s kick in yaw or pitch dies out.
+    const sil::VehicleParams vp = sil::sparus2_params();
+    std::array<double, 2> yaw = after_kick(vp, 5, 0.3);
+    ck_assert_double_le(yaw[0], 1e-3);
+    std::array<double, 2> pitch = after_kick(vp, 4, 0.3);
+    ck_assert_double_le(pitch[0], 1e-3);
+    ck_assert_double_le(pitch[1], 5e-3);
+    // Without the stern lift the same small kick makes the hull diverge in pitch.
+    sil::VehicleParams bare = vp;
+    bare.stern_lift_kgpm = 0.0;
+    pitch = after_kick(bare, 4, 0.05);
+    ck_assert_double_ge(pitch[1], 0.2);
+}
+END_TEST
+
 START_TEST(test_frames_and_reset) {
     // Heading pi is reported as -pi ([-pi, pi)); nose = CG + 0.8 m along the heading.
     sil::Plant p;
@@ -472,6 +521,7 @@ Suite* plant_suite() {
     tcase_add_test(tc, test_added_mass_from_rest);
     tcase_add_test(tc, test_roll_restoring);
     tcase_add_test(tc, test_pitch_restoring);
+    tcase_add_test(tc, test_directional_stability);
     tcase_add_test(tc, test_frames_and_reset);
     suite_add_tcase(s, tc);
     tc = tcase_create("station");
