@@ -5,19 +5,22 @@
  * Phases (dock_mode_t):
  *  - DOCK_MODE_SS_CROSS_TRACK: cross-track PID (dock_pid.h) on e = y_B, psi_d = -PID(e) = beta.
  *    Change point 1 ("beta has settled"): for settle_time_s without interruption
- *    |e| <= settle_cross_track_m and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
- *    At change point 1 the offset y_off is planned (and frozen) on the side the current comes from:
- *      y_off = -offset_m * sgn(v_c) * clamp((|v_c| - current_dead_mps) /
- *                                           (current_full_mps - current_dead_mps), 0, 1)
- *    (v_c = current_y_mps: a current towards +y comes from the -y side). Negligible current
- *    (|v_c| <= current_dead_mps) gives y_off = 0: the slide-out is skipped and the law goes straight
- *    on to SS_PARALLEL on the centre line; the offset grows continuously with |v_c|.
+ *    |e| <= settle_cross_track_m, |dy_B/dt| (vel_y_mps, over ground) <= settle_lateral_speed_mps
+ *    and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
+ *    At change point 1 the offset y_off is planned (and frozen) on the side the current comes from
+ *    (v_c = current_y_mps: a current towards +y comes from the -y side):
+ *      y_off = -sgn(v_c) * min(offset_max_m, offset_gain * |v_c| * final_distance_m / u_dock)
+ *    i.e. about the distance the current carries the vehicle across during the final manoeuvre
+ *    (4.8 m for v_c = 0.3 m/s, u_dock = 1 m/s). It is continuous in v_c and 0 without current;
+ *    when the vehicle is already at (or beyond) y_off, in particular y_off = 0, the slide-out is
+ *    skipped and the law goes straight on to SS_PARALLEL.
  *  - DOCK_MODE_SS_SLIDE_OUT: heading held at beta_1 (the PID output at change point 1), surge
  *    raised to min(slide_surge_gain * u_dock, surge_max_mps). With the crab angle pointing into the
  *    current, the extra speed carries the vehicle upstream. Change point 2: y_B reaches y_off
  *    ((y_B - y_off) sgn(y_off) <= 0). Abort (also to SS_PARALLEL) when the vehicle drifts the wrong
- *    way by more than settle_cross_track_m. The PID is stepped with zero error here (integral and
- *    previous error kept: no derivative kick at change point 2).
+ *    way by more than settle_cross_track_m or after slide_max_time_s. The output of the step on
+ *    which a phase ends is already the next phase's. The PID is stepped with zero error here
+ *    (integral and previous error kept: no derivative kick at change point 2).
  *  - DOCK_MODE_SS_PARALLEL: the PID on e = y_B - y_off (path parallel to the axis), surge u_dock.
  *  - DOCK_MODE_SS_FINAL (change point 3: d = -x_B <= final_distance_m, entered from any phase):
  *    with the vector from the AUV to the station e_x = -x_B, e_y = -y_B, rho = |(e_x, e_y)|,
@@ -88,9 +91,10 @@ dock_status_t dock_sideslip_default_params(dock_sideslip_params_t *params);
 
 /**
  * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt, negative gain or
- *         limit, heading limit outside (0, pi/2], settle bounds <= 0 / time < 0, offset < 0,
- *         current_dead < 0, slide_surge_gain < 1, surge_max <= 0, final_distance <= 0,
- *         lateral_floor <= 0); DOCK_E_PARAM_ORDER (current_full <= current_dead).
+ *         limit, heading limit outside (0, pi/2], settle bounds <= 0 / settle time < 0,
+ *         offset gain or max < 0, slide_surge_gain < 1, slide_max_time_s <= 0, surge_max <= 0,
+ *         final_distance <= 0, lateral_floor <= 0). (No pair of sideslip parameters is ordered,
+ *         so DOCK_E_PARAM_ORDER does not occur.)
  */
 dock_status_t dock_sideslip_validate(const dock_sideslip_params_t *params);
 
