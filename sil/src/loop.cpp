@@ -100,4 +100,61 @@ bool find_crossing(double plane_x_m, const NoseSample& a, const NoseSample& b, C
     return true;
 }
 
+void OutcomeRules::on_mouth_crossing(double y_m, double z_m) {
+    if (!mouth_crossed_) {
+        mouth_crossed_ = true;
+        entered_ = std::hypot(y_m, z_m) <= lim_.mouth_radius_m;
+    }
+}
+
+bool OutcomeRules::check(double t, const double cg[3], const double nose[3], int contact_count, bool mouth_now,
+                         bool at_limit, Outcome* outcome) {
+    using namespace outcome_rules;
+    const bool finite = std::isfinite(cg[0]) && std::isfinite(cg[1]) && std::isfinite(cg[2]) &&
+                        std::isfinite(nose[0]) && std::isfinite(nose[1]) && std::isfinite(nose[2]);
+    if (!finite || std::hypot(cg[0], cg[1]) > kDivergedM) {
+        *outcome = Outcome::Diverged;
+        return true;
+    }
+    if (mouth_now && !entered_) {
+        *outcome = Outcome::Missed;  // the nose reached the mouth plane outside the rim
+        return true;
+    }
+    if (cg[0] >= 0.0 && std::hypot(cg[1], cg[2]) > lim_.mouth_radius_m) {
+        *outcome = Outcome::Missed;  // the CG passed the station centre beside the station
+        return true;
+    }
+    if (entered_ && nose[0] < lim_.mouth_x_m - kBackOutM) {
+        *outcome = Outcome::Missed;  // entered, then backed out of the funnel
+        return true;
+    }
+    if (throat_crossed_) {
+        const bool inside = nose[0] >= 0.0 && std::hypot(nose[1], nose[2]) <= lim_.throat_radius_m + kTubeToleranceM;
+        if (inside && !in_tube_) {
+            in_tube_ = true;
+            in_tube_since_s_ = t;
+        } else if (!inside) {
+            in_tube_ = false;
+        }
+        if (in_tube_ && t - in_tube_since_s_ >= kSettleS - 1e-9) {
+            *outcome = Outcome::Docked;
+            return true;
+        }
+    }
+    if (!has_progress_ || nose[0] > best_nose_x_m_ + kStuckProgressM) {
+        has_progress_ = true;
+        best_nose_x_m_ = nose[0];
+        progress_time_s_ = t;
+    }
+    if (contact_count > 0 && t - progress_time_s_ >= kStuckS - 1e-9) {
+        *outcome = Outcome::Stuck;
+        return true;
+    }
+    if (at_limit) {
+        *outcome = Outcome::Timeout;
+        return true;
+    }
+    return false;
+}
+
 }  // namespace sil

@@ -431,17 +431,15 @@ dock::run_result_t run_one(const RunSpec& spec) {
 
     // ---- outcome tracking
     Outcome outcome = Outcome::Timeout;
-    bool entered = false;            // the nose crossed the mouth plane inside the mouth radius
-    bool in_tube = false;
-    double in_tube_since = 0.0;
-    double best_nose_x = -1e300;
-    double progress_time = 0.0;
+    OutcomeLimits limits;
+    limits.mouth_x_m = station.mouth_x_m;
+    limits.mouth_radius_m = station.mouth_radius_m;
+    limits.throat_radius_m = station.throat_radius_m;
+    OutcomeRules rules(limits);
     double impulse = 0.0;            // m_T: thrusters' surge impulse from the mouth to the throat crossing
     int64_t contact_steps = 0;
     double peak_contact = 0.0;
     const double mouth_x = station.mouth_x_m;
-    const double mouth_r = station.mouth_radius_m;
-    const double throat_r = station.throat_radius_m;
 
     const auto publish_crossing = [&](int section, const Crossing& c) {
         dock::section_crossing_t m{};
@@ -474,12 +472,6 @@ dock::run_result_t run_one(const RunSpec& spec) {
             }
         }
         const PlantTruth& truth = plant.truth();
-        if (!(std::isfinite(truth.pos_m[0]) && std::isfinite(truth.pos_m[1]) && std::isfinite(truth.nose_m[0]) &&
-              std::isfinite(truth.rpy_rad[2])) ||
-            std::hypot(truth.pos_m[0], truth.pos_m[1]) > outcome_rules::kDivergedM) {
-            outcome = Outcome::Diverged;
-            break;
-        }
 
         // Section crossings (first forward crossing of the nose; interpolated within the step) and
         // the thrusters' surge impulse between them (trapezoid, cut at the crossing fractions).
@@ -491,7 +483,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
             const NoseSample a = nose_sample(prev);
             const NoseSample b = nose_sample(truth);
             Crossing c;
-            if (!r.mouth_crossed && find_crossing(mouth_x, a, b, &c)) {
+            if (!rules.mouth_crossed() && find_crossing(mouth_x, a, b, &c)) {
                 mouth_now = true;
                 r.mouth_crossed = 1;
                 r.mouth_time_s = c.t_s;
@@ -501,9 +493,9 @@ dock::run_result_t run_one(const RunSpec& spec) {
                 r.mouth_speed_mps = c.speed_mps;
                 publish_crossing(1, c);
                 seg_lo = c.fraction;
-                entered = std::hypot(c.y_m, c.z_m) <= mouth_r;
+                rules.on_mouth_crossing(c.y_m, c.z_m);
             }
-            if (entered && !r.throat_crossed && find_crossing(0.0, a, b, &c)) {
+            if (rules.entered() && !rules.throat_crossed() && find_crossing(0.0, a, b, &c)) {
                 throat_now = true;
                 r.throat_crossed = 1;
                 r.throat_time_s = c.t_s;
@@ -513,6 +505,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
                 r.throat_speed_mps = c.speed_mps;
                 publish_crossing(2, c);
                 seg_hi = c.fraction;
+                rules.on_throat_crossing();
             }
         }
         if (k > 0 && r.mouth_crossed && (!r.throat_crossed || throat_now)) {
@@ -564,46 +557,8 @@ dock::run_result_t run_one(const RunSpec& spec) {
         }
 
         // ---- outcome rules (docs/sil-loop.md)
-        bool done = false;
-        if (mouth_now && !entered) {
-            outcome = Outcome::Missed;  // the nose reached the mouth plane outside the rim
-            done = true;
-        } else if (truth.pos_m[0] >= 0.0 && std::hypot(truth.pos_m[1], truth.pos_m[2]) > mouth_r) {
-            outcome = Outcome::Missed;  // the CG passed the station centre beside the station
-            done = true;
-        } else if (entered && truth.nose_m[0] < mouth_x - outcome_rules::kBackOutM) {
-            outcome = Outcome::Missed;  // entered, then backed out of the funnel
-            done = true;
-        }
-        if (!done && r.throat_crossed) {
-            const bool inside = truth.nose_m[0] >= 0.0 &&
-                                std::hypot(truth.nose_m[1], truth.nose_m[2]) <= throat_r + outcome_rules::kTubeToleranceM;
-            if (inside && !in_tube) {
-                in_tube = true;
-                in_tube_since = t;
-            } else if (!inside) {
-                in_tube = false;
-            }
-            if (in_tube && t - in_tube_since >= outcome_rules::kSettleS - 1e-9) {
-                outcome = Outcome::Docked;
-                done = true;
-            }
-        }
-        if (!done) {
-            if (truth.nose_m[0] > best_nose_x + outcome_rules::kStuckProgressM) {
-                best_nose_x = truth.nose_m[0];
-                progress_time = t;
-            }
-            if (truth.contact_count > 0 && t - progress_time >= outcome_rules::kStuckS - 1e-9) {
-                outcome = Outcome::Stuck;
-                done = true;
-            }
-        }
-        if (!done && k >= max_steps) {
-            outcome = Outcome::Timeout;
-            done = true;
-        }
-        if (done) {
+        if (rules.check(t, truth.pos_m.data(), truth.nose_m.data(), truth.contact_count, mouth_now, k >= max_steps,
+                        &outcome)) {
             break;
         }
         prev = truth;

@@ -81,4 +81,44 @@ struct Crossing {
 /// True if the nose goes from x < plane_x at a to x >= plane_x at b (a forward crossing); fills c.
 bool find_crossing(double plane_x_m, const NoseSample& a, const NoseSample& b, Crossing* c);
 
+/// The station geometry the outcome rules need (from S1's StationParams).
+struct OutcomeLimits {
+    double mouth_x_m = -0.70;        ///< mouth plane [m]
+    double mouth_radius_m = 0.50;    ///< mouth inner radius [m]
+    double throat_radius_m = 0.16;   ///< throat / tube inner radius [m]
+};
+
+/// The outcome rules of docs/sil-loop.md, fed once per plant step (first match wins: diverged,
+/// missed, docked, stuck, timeout). The loop reports the section crossings it detects.
+class OutcomeRules {
+public:
+    explicit OutcomeRules(const OutcomeLimits& limits) : lim_(limits) {}
+
+    /// The nose's first crossing of the mouth plane, at (y, z): entered if inside the mouth radius.
+    void on_mouth_crossing(double y_m, double z_m);
+    /// The nose's first crossing of the throat plane after entering.
+    void on_throat_crossing() { throat_crossed_ = true; }
+
+    bool mouth_crossed() const { return mouth_crossed_; }
+    bool entered() const { return entered_; }
+    bool throat_crossed() const { return throat_crossed_; }
+
+    /// After the plant step that ended at t_s. mouth_now: the mouth crossing happened in this
+    /// step; at_limit: this is the last step the time limit allows. Returns true when the run ends,
+    /// with *outcome set.
+    bool check(double t_s, const double cg_m[3], const double nose_m[3], int contact_count, bool mouth_now,
+               bool at_limit, Outcome* outcome);
+
+private:
+    OutcomeLimits lim_;
+    bool mouth_crossed_ = false;
+    bool entered_ = false;
+    bool throat_crossed_ = false;
+    bool in_tube_ = false;
+    double in_tube_since_s_ = 0.0;
+    bool has_progress_ = false;
+    double best_nose_x_m_ = 0.0;
+    double progress_time_s_ = 0.0;
+};
+
 }  // namespace sil
