@@ -290,10 +290,6 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
                 heading = s.beta_hold_rad;
                 computed = 1;
                 surge = params->slide_surge_gain * u_dock;
-                if (surge > params->surge_max_mps) {
-                    surge = params->surge_max_mps;
-                    flags |= DOCK_FLAG_OUTPUT_SATURATED;
-                }
             }
         } else {
             /* PARALLEL or FINAL: handled below */
@@ -305,6 +301,10 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
             heading = -u_pid;
         } else {
             heading = ss_final_heading(params, &s, x, y);
+        }
+        if (surge > params->surge_max_mps) {
+            surge = params->surge_max_mps; /* u_dock above the vehicle's top speed, or the slide-out */
+            flags |= DOCK_FLAG_OUTPUT_SATURATED;
         }
         if (st == DOCK_OK) {
             st = dock_angle_wrap(heading, &heading);

@@ -13,6 +13,21 @@
 
 #define SP_TWO_OVER_PI 0.636619772367581343f
 
+/* ILOS accepts |y| <= DOCK_MAX_ABS_POSITION_M; a larger offset from the path (possible with a
+ * valid position near the limit) steers the same (atan saturates), so it is clamped. */
+static float sp_clamp_cross(float y)
+{
+    float r = y;
+    if (r > DOCK_MAX_ABS_POSITION_M) {
+        r = DOCK_MAX_ABS_POSITION_M;
+    } else if (r < -DOCK_MAX_ABS_POSITION_M) {
+        r = -DOCK_MAX_ABS_POSITION_M;
+    } else {
+        /* in range */
+    }
+    return r;
+}
+
 static void sp_ilos_params(const dock_sliding_path_params_t *p, dock_ilos_params_t *ilos)
 {
     ilos->lookahead_m = p->lookahead_m;
@@ -186,8 +201,8 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
                 (void)dock_hysteresis_reset(&s.zone);
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_ILOS;
             } else {
-                st = dock_ilos_step(&s.ilos, &ilos, y - s.approach_offset_m, 0.0f, params->dt_s,
-                                    &heading, &flags);
+                st = dock_ilos_step(&s.ilos, &ilos, sp_clamp_cross(y - s.approach_offset_m), 0.0f,
+                                    params->dt_s, &heading, &flags);
             }
         }
         if ((st == DOCK_OK) && (mode != (int32_t)DOCK_MODE_SP_APPROACH)) {
@@ -219,8 +234,8 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_SRG;
             } else if (st == DOCK_OK) {
                 const float theta = atanf(s.line_a);
-                st = dock_ilos_step(&s.ilos, &ilos, e_v * cosf(theta), theta, params->dt_s,
-                                    &heading, &flags);
+                st = dock_ilos_step(&s.ilos, &ilos, sp_clamp_cross(e_v * cosf(theta)), theta,
+                                    params->dt_s, &heading, &flags);
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_ILOS;
             } else {
                 /* error reported below */

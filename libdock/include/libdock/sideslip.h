@@ -34,7 +34,7 @@
  *    psi_D must stand and (20) w2 where w1 must stand. Then psi_d = beta_0 when the manoeuvre starts
  *    (w1 = w2 = w3 = 1), psi_d -> psi_D = 0 as rho -> 0 (w1, w2, w3 -> 0), continuous in between.
  * Flags: DOCK_FLAG_MODE_CHANGED (also on the first valid step), PID flags, DOCK_FLAG_OUTPUT_SATURATED
- * (slide-out surge clamped), DOCK_FLAG_PAST_STATION, DOCK_FLAG_CURRENT_EXCEEDS_SPEED (informative).
+ * (surge clamped to surge_max_mps), DOCK_FLAG_PAST_STATION, DOCK_FLAG_CURRENT_EXCEEDS_SPEED (informative).
  */
 #ifndef LIBDOCK_SIDESLIP_H
 #define LIBDOCK_SIDESLIP_H
