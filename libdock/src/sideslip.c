@@ -57,6 +57,7 @@ dock_status_t dock_sideslip_default_params(dock_sideslip_params_t *params)
         params->settle_rate_radps = 0.005f;
         params->settle_time_s = 10.0f;
         params->offset_gain = 0.8f;
+        params->offset_along_gain = 0.15f;
         params->offset_max_m = 25.0f;
         params->slide_surge_gain = 1.5f;
         params->slide_max_time_s = 120.0f;
@@ -78,7 +79,7 @@ dock_status_t dock_sideslip_validate(const dock_sideslip_params_t *params)
                !isfinite(params->settle_cross_track_m) || !isfinite(params->settle_rate_radps) ||
                !isfinite(params->settle_lateral_speed_mps) || !isfinite(params->slide_max_time_s) ||
                !isfinite(params->settle_time_s) || !isfinite(params->offset_gain) ||
-               !isfinite(params->offset_max_m) ||
+               !isfinite(params->offset_max_m) || !isfinite(params->offset_along_gain) ||
                !isfinite(params->slide_surge_gain) || !isfinite(params->surge_max_mps) ||
                !isfinite(params->final_distance_m) || !isfinite(params->lateral_floor_m)) {
         st = DOCK_E_PARAM_NONFINITE;
@@ -92,6 +93,7 @@ dock_status_t dock_sideslip_validate(const dock_sideslip_params_t *params)
                (params->settle_time_s < 0.0f) ||
                (params->settle_time_s > 1.0e5f) || (params->offset_gain < 0.0f) ||
                (params->offset_gain > 100.0f) || (params->offset_max_m < 0.0f) ||
+               (params->offset_along_gain < 0.0f) || (params->offset_along_gain > 10.0f) ||
                (params->offset_max_m > DOCK_MAX_ABS_POSITION_M) ||
                (params->slide_surge_gain < 1.0f) || (params->slide_surge_gain > 10.0f) ||
                !(params->surge_max_mps > 0.0f) || (params->surge_max_mps > DOCK_MAX_ABS_SPEED_MPS) ||
@@ -161,10 +163,10 @@ static dock_status_t ss_reject(const dock_sideslip_state_t *state, const dock_in
 }
 
 /* Offset of the parallel path, on the side the current comes from (see sideslip.h):
- * y_off = -sgn(v_c) min(offset_max_m, offset_gain |v_c| final_distance_m / u_dock). */
-static float ss_plan_offset(const dock_sideslip_params_t *p, float v_c, float u_dock)
+ * y_off = -sgn(v_c) min(offset_max_m, offset_gain |v_c| final_distance_m / u_transit). */
+static float ss_plan_offset(const dock_sideslip_params_t *p, float v_c, float u_transit)
 {
-    float mag = p->offset_gain * fabsf(v_c) * p->final_distance_m / u_dock;
+    float mag = p->offset_gain * fabsf(v_c) * p->final_distance_m / u_transit;
     float off;
     if (mag > p->offset_max_m) {
         mag = p->offset_max_m;
@@ -270,7 +272,13 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
                 if (s.settle_timer_s >= params->settle_time_s) {
                     /* Change point 1. */
                     s.beta_hold_rad = heading;
-                    s.offset_y_m = ss_plan_offset(params, input->current_y_mps, u_dock);
+                    /* Transit speed of the final manoeuvre: u_dock + kappa u_c, at least
+                     * 0.1 u_dock (see offset_along_gain). */
+                    float u_transit = u_dock + (params->offset_along_gain * input->current_x_mps);
+                    if (u_transit < (0.1f * u_dock)) {
+                        u_transit = 0.1f * u_dock;
+                    }
+                    s.offset_y_m = ss_plan_offset(params, input->current_y_mps, u_transit);
                     mode = ss_offset_reached(y, s.offset_y_m) ? (int32_t)DOCK_MODE_SS_PARALLEL
                                                               : (int32_t)DOCK_MODE_SS_SLIDE_OUT;
                     s.settle_timer_s = 0.0f; /* from here on: time spent sliding out */

@@ -79,6 +79,8 @@ static void apply_change(dock_sideslip_params_t *p, int field)
     case 20: p->offset_gain = NAN; break;
     case 21: p->final_distance_m = INFINITY; break;
     case 22: p->settle_time_s = 0.0f; break; /* allowed: settle at once */
+    case 23: p->offset_along_gain = -0.1f; break;
+    case 24: p->offset_along_gain = NAN; break;
     default: break;
     }
 }
@@ -107,6 +109,8 @@ static const param_case_t PARAMS[] = {
     {"offset gain NaN", 20, DOCK_E_PARAM_NONFINITE},
     {"final distance Inf", 21, DOCK_E_PARAM_NONFINITE},
     {"settle time zero is valid", 22, DOCK_OK},
+    {"offset along gain negative", 23, DOCK_E_PARAM_RANGE},
+    {"offset along gain NaN", 24, DOCK_E_PARAM_NONFINITE},
 };
 
 START_TEST(validate_table)
@@ -230,20 +234,24 @@ END_TEST
 
 typedef struct {
     const char *what;
+    float u_c;
     float v_c;
     float u_dock;
     float offset;
     int32_t mode;
 } offset_case_t;
 
-/* y_off = -sgn(v_c) min(25, 0.8 |v_c| 20 / u_dock) */
+/* y_off = -sgn(v_c) min(25, 0.8 |v_c| 20 / u_t), u_t = max(u_dock + 0.15 u_c, 0.1 u_dock) */
 static const offset_case_t OFFSETS[] = {
-    {"v_c 0.3, u 1: -0.8*0.3*20 = -4.8", 0.3f, 1.0f, -4.8f, DOCK_MODE_SS_SLIDE_OUT},
-    {"v_c -0.3, u 1: +4.8", -0.3f, 1.0f, 4.8f, DOCK_MODE_SS_SLIDE_OUT},
-    {"v_c 0.1, u 0.3: -0.8*0.1*20/0.3 = -5.3333", 0.1f, 0.3f, -5.333333f, DOCK_MODE_SS_SLIDE_OUT},
-    {"v_c 0.57, u 0.3: 30.4 capped at 25", 0.57f, 0.3f, -25.0f, DOCK_MODE_SS_SLIDE_OUT},
-    {"v_c 0.001, u 1: -0.016 (continuous at 0)", 0.001f, 1.0f, -0.016f, DOCK_MODE_SS_SLIDE_OUT},
-    {"v_c 0: no offset, straight to the parallel phase", 0.0f, 1.0f, 0.0f, DOCK_MODE_SS_PARALLEL},
+    {"v_c 0.3, u 1: -0.8*0.3*20 = -4.8", 0.0f, 0.3f, 1.0f, -4.8f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c -0.3, u 1: +4.8", 0.0f, -0.3f, 1.0f, 4.8f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.1, u 0.3: -0.8*0.1*20/0.3 = -5.333333", 0.0f, 0.1f, 0.3f, -5.333333f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.57, u 0.3: 30.4 capped at 25", 0.0f, 0.57f, 0.3f, -25.0f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0.001, u 1: -0.016 (continuous at 0)", 0.0f, 0.001f, 1.0f, -0.016f, DOCK_MODE_SS_SLIDE_OUT},
+    {"v_c 0: no offset, straight to the parallel phase", 0.0f, 0.0f, 1.0f, 0.0f, DOCK_MODE_SS_PARALLEL},
+    {"u_c 0.2, v_c 0.3, u 1: -4.8/(1 + 0.15*0.2) = -4.660194", 0.2f, 0.3f, 1.0f, -4.660194f, DOCK_MODE_SS_SLIDE_OUT},
+    {"u_c -0.4, v_c 0.2, u 0.3: -3.2/(0.3 - 0.06) = -13.333333", -0.4f, 0.2f, 0.3f, -13.333333f, DOCK_MODE_SS_SLIDE_OUT},
+    {"u_c -10, v_c 0.3, u 1: u_t floored at 0.1: -48 capped at -25", -10.0f, 0.3f, 1.0f, -25.0f, DOCK_MODE_SS_SLIDE_OUT},
 };
 
 START_TEST(offset_plan)
@@ -255,6 +263,7 @@ START_TEST(offset_plan)
     dock_output_t out;
     int k;
     init_default(&s, &p);
+    in.current_x_mps = c->u_c;
     in.current_y_mps = c->v_c;
     in.dock_speed_mps = c->u_dock;
     k = steps_until_mode_change(&s, &p, &in, 200, &out);
@@ -556,6 +565,8 @@ static const cl_case_t CL[] = {
     {1.0, 10.0, 0.0, 0.0}, {1.0, -10.0, 0.0, 0.0}, {0.3, 10.0, 0.0, 0.0},
     {1.0, 10.0, 0.0, 0.3}, {1.0, 10.0, 0.0, -0.3}, {1.0, -10.0, 0.0, 0.3},
     {0.3, 10.0, 0.0, 0.3}, {0.3, 10.0, 0.0, -0.3},
+    /* with an along current as well (offset_along_gain) */
+    {1.0, 10.0, 0.3, 0.3}, {1.0, -10.0, -0.3, 0.3}, {1.0, 10.0, 0.4, -0.4}, {0.3, 10.0, 0.2, 0.2},
 };
 
 START_TEST(closed_loop_mouth)

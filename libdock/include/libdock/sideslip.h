@@ -9,9 +9,11 @@
  *    and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
  *    At change point 1 the offset y_off is planned (and frozen) on the side the current comes from
  *    (v_c = current_y_mps: a current towards +y comes from the -y side):
- *      y_off = -sgn(v_c) * min(offset_max_m, offset_gain * |v_c| * final_distance_m / u_dock)
+ *      y_off = -sgn(v_c) * min(offset_max_m, offset_gain * |v_c| * final_distance_m / u_t),
+ *      u_t = max(u_dock + offset_along_gain * u_c, 0.1 u_dock)
  *    i.e. about the distance the current carries the vehicle across during the final manoeuvre
- *    (4.8 m for v_c = 0.3 m/s, u_dock = 1 m/s). It is continuous in v_c and 0 without current;
+ *    (4.8 m for v_c = 0.3 m/s, u_c = 0, u_dock = 1 m/s; offset_along_gain fitted on the kinematic
+ *    model, docs/parameters-libdock-laws2.md). It is continuous in v_c and 0 without current;
  *    when the vehicle is already at (or beyond) y_off, in particular y_off = 0, the slide-out is
  *    skipped and the law goes straight on to SS_PARALLEL.
  *  - DOCK_MODE_SS_SLIDE_OUT: heading held at beta_1 (the PID output at change point 1), surge
@@ -62,7 +64,8 @@ typedef struct {
     float settle_rate_radps;       /**< change point 1: |d beta/dt| bound [rad/s] (0.005) */
     float settle_time_s;           /**< change point 1: time both hold [s] (10) */
     float offset_gain;             /**< k_off of the planned offset [1] (0.8) */
-    float offset_max_m;            /**< largest |y_off| [m] (15) */
+    float offset_along_gain;       /**< kappa: the final manoeuvre's transit speed is u_dock + kappa u_c [1] (0.15) */
+    float offset_max_m;            /**< largest |y_off| [m] (25) */
     float slide_surge_gain;        /**< slide-out surge / u_dock [1] (1.5), >= 1 */
     float slide_max_time_s;        /**< longest slide-out before SS_PARALLEL takes over [s] (120) */
     float surge_max_mps;           /**< largest surge reference [m/s] (1.5) */
@@ -92,7 +95,7 @@ dock_status_t dock_sideslip_default_params(dock_sideslip_params_t *params);
 /**
  * @return DOCK_OK; DOCK_E_NULL; DOCK_E_PARAM_NONFINITE; DOCK_E_PARAM_RANGE (dt, negative gain or
  *         limit, heading limit outside (0, pi/2], settle bounds <= 0 / settle time < 0,
- *         offset gain or max < 0, slide_surge_gain < 1, slide_max_time_s <= 0, surge_max <= 0,
+ *         offset gains or max < 0 (or gains above 100 / 10), slide_surge_gain < 1, slide_max_time_s <= 0, surge_max <= 0,
  *         final_distance <= 0, lateral_floor <= 0). (No pair of sideslip parameters is ordered,
  *         so DOCK_E_PARAM_ORDER does not occur.)
  */
