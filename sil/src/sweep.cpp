@@ -28,6 +28,7 @@
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <poll.h>
+#include <pthread.h>
 
 #include <lcm/eventlog.h>
 
@@ -934,6 +935,11 @@ void run_in_processes(unsigned jobs, std::size_t count, const SweepOptions& opti
             break;
         }
         if (pid == 0) {
+            // The parent coordinates a stop (SIGINT/SIGTERM -> shared stop flag); a signal that
+            // reached a worker directly (Ctrl-C goes to the whole process group) must not
+            // interrupt the run in progress.
+            std::signal(SIGINT, SIG_IGN);
+            std::signal(SIGTERM, SIG_IGN);
             ::close(p[0]);
             for (const Child& c : children) ::close(c.fd);
             ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the sweep dies, its workers die with it
@@ -1226,6 +1232,12 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
         std::atomic<std::size_t> next{0};
         std::size_t workers_left = jobs;
         auto worker = [&]() {
+            // SIGINT / SIGTERM go to the main thread (the program's stop handler), never into a run.
+            sigset_t block;
+            sigemptyset(&block);
+            sigaddset(&block, SIGINT);
+            sigaddset(&block, SIGTERM);
+            pthread_sigmask(SIG_BLOCK, &block, nullptr);
             bool ready = true;
             if (options.thread_init) {
                 try {
