@@ -968,9 +968,17 @@ void run_in_processes(unsigned jobs, std::size_t count, const SweepOptions& opti
             }
         }
         int rc = ::poll(pfds.data(), static_cast<nfds_t>(pfds.size()), 250);
-        if (rc < 0 && errno != EINTR) {
+        if (rc < 0 && errno != EINTR) {  // cannot watch the workers any more: end them
             record_error(std::string("poll: ") + std::strerror(errno));
-            ctl->stop = 1;
+            for (Child& c : children) {
+                if (c.fd < 0) continue;
+                ::kill(c.pid, SIGKILL);
+                ::close(c.fd);
+                c.fd = -1;
+                while (::waitpid(c.pid, nullptr, 0) < 0 && errno == EINTR) {
+                }
+            }
+            break;
         }
         std::vector<dock::run_result_t> batch;
         for (std::size_t k = 0; rc > 0 && k < pfds.size(); ++k) {
