@@ -1183,6 +1183,12 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
         if (logged.count(w.key) != 0) spec.log_path = run_log_path(options.out_dir, w.key);
         dock::run_result_t r = run(spec);
         if (key_of(r) != w.key) throw std::runtime_error("the run function returned run " + to_string(key_of(r)));
+        if (!(std::fabs(r.current_x_mps - w.current_x_mps) <= kAxisTolerance &&
+              std::fabs(r.current_y_mps - w.current_y_mps) <= kAxisTolerance)) {
+            throw std::runtime_error("the run function returned current (" + fmt_double(r.current_x_mps) + ", " +
+                                     fmt_double(r.current_y_mps) + ") m/s for (" + fmt_double(w.current_x_mps) + ", " +
+                                     fmt_double(w.current_y_mps) + ")");
+        }
         if (options.log_failures && r.outcome != static_cast<int8_t>(Outcome::Docked) && spec.log_path.empty()) {
             spec.log_path = run_log_path(options.out_dir, w.key);
             *relog_differs = !same_result(r, run(spec));

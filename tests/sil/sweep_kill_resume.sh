@@ -79,6 +79,16 @@ echo "reference: $n_ref runs in $(echo "$t1 - $t0" | bc) s; $(tail -n 1 "$work/r
 n=$(compare "$work/ref/results.lcmlog" "$work/ref1/results.lcmlog") || fail "2-job and 1-job result sets differ"
 echo "jobs: 2-job and 1-job sweeps hold the same $n results"
 
+# 1c. the manifest is JSON that a standard parser reads, with the request in it
+"$py" - "$work/ref/manifest.json" <<'PY' || fail "manifest.json does not describe the request"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["format"] == "libdock-sweep-manifest" and m["manifest_version"] == 1, m
+assert m["levels"] == [1] and m["methods"] == ["pure-pursuit", "pgcc"] and m["method_ids"] == [1, 2], m
+assert m["currents_u_mps"] == [-0.1, 0.1] and m["currents_v_mps"] == [-0.1, 0.1], m
+assert m["trials"] == 1 and m["run_count"] == 8 and m["start"]["x_m"] == -40, m
+PY
+
 # 2. the same sweep, throttled, killed with SIGKILL once its first results are on disk
 "$bin" --out "$work/kill" "${sweep[@]}" "${throttle[@]}" --quiet 2>"$work/killed.err" &
 pid=$!

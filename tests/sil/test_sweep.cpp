@@ -703,6 +703,14 @@ START_TEST(test_run_error_stops_and_resumes) {
     s = sil::run_sweep(r, quiet_options(tmp.sub("w"), 1), wrong);
     ck_assert_msg(s.error.find("returned run") != std::string::npos, "%s", s.error.c_str());
     ck_assert_int_eq(s.executed, 0);
+    auto wrong_current = [](const sil::RunSpec& s) {
+        sil::RunSpec t = s;
+        t.current_y_mps = s.current_y_mps + 0.05;
+        return fake_run(t);
+    };
+    s = sil::run_sweep(r, quiet_options(tmp.sub("c"), 1), wrong_current);
+    ck_assert_msg(s.error.find("returned current") != std::string::npos, "%s", s.error.c_str());
+    ck_assert_int_eq(s.executed, 0);
 }
 END_TEST
 
