@@ -15,31 +15,28 @@ set(LIBDOCK_MODULES
   pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path
   dock_law)
 set(LIBDOCK_SOURCES "")
-set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h")
+set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
 foreach(_m IN LISTS LIBDOCK_MODULES)
-  # DEVELOPMENT: modules are added as they land; made strict when all exist.
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${_m}.c")
-    list(APPEND LIBDOCK_SOURCES "src/${_m}.c")
-  endif()
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/${_m}.h")
-    list(APPEND LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/${_m}.h")
-  endif()
+  list(APPEND LIBDOCK_SOURCES "src/${_m}.c")
+  list(APPEND LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/${_m}.h")
 endforeach()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
-  list(APPEND LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
-endif()
 
 add_library(libdock STATIC ${LIBDOCK_SOURCES})
 add_library(libdock::libdock ALIAS libdock)
 set_target_properties(libdock PROPERTIES
   OUTPUT_NAME dock            # libdock.a
   C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
-  POSITION_INDEPENDENT_CODE ON
   PUBLIC_HEADER "${LIBDOCK_HEADERS}")
 target_include_directories(libdock PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(libdock PRIVATE ${LIBDOCK_C_WARNINGS} -fno-fast-math)
+# Position-independent code on hosted targets only (the SIL links libdock into executables and a
+# consumer may link it into a shared object); a Cortex-M firmware image gets plain code.
+if(NOT CMAKE_CROSSCOMPILING)
+  set_target_properties(libdock PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 # libm for the f maths functions on hosted targets.
 if(UNIX AND NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(libdock PUBLIC m)

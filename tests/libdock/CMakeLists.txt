@@ -9,7 +9,9 @@ function(libdock_add_check_test name)
   set_tests_properties(libdock.${name} PROPERTIES LABELS "libdock" TIMEOUT 300)
 endfunction()
 
-# One list per group of modules (kept apart so that they can be written side by side).
-include("${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake" OPTIONAL)   # shared modules + 4 laws
-include("${CMAKE_CURRENT_SOURCE_DIR}/laws2_tests.cmake" OPTIONAL)  # fuzzy, sideslip, sliding path
-include("${CMAKE_CURRENT_SOURCE_DIR}/system_tests.cmake" OPTIONAL) # dispatcher, closed loop
+# One suite per module, then the system-level suites (dispatcher, closed-loop kinematic test).
+foreach(_t common angle pid ilos hysteresis pure_pursuit pgcc cross_track touchdown
+           fuzzy_tables fuzzy sideslip sliding_path dock_law closed_loop)
+  libdock_add_check_test(test_${_t} test_${_t}.c)
+endforeach()
+target_include_directories(test_closed_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
