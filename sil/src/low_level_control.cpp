@@ -1,5 +1,5 @@
 // COLA2-style low-level control: see sil/include/sil/low_level_control.hpp and
-// docs/parameters-vehicle.md.
+// docs/parameters.md.
 #include "sil/low_level_control.hpp"
 
 #include <algorithm>

@@ -205,7 +205,7 @@ START_TEST(values)
 }
 END_TEST
 
-/* Residual of the printed crab (pgcc.h, docs/parameters-libdock-core.md): at the heading that
+/* Residual of the printed crab (pgcc.h, docs/parameters.md): at the heading that
  * holds the line through water, psi* = -asin(0.3) = -0.3046927, a 0.3 m/s cross current at
  * u_dock = 1 gives u_c^B = 0.3 sin psi* = -0.09, v_c^B = 0.3 cos psi* = 0.2861818,
  * u_w = 1.09, crab = atan2(-0.2861818, 1.09) = -0.2567570, so a vehicle holding psi* needs

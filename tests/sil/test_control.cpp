@@ -275,7 +275,7 @@ START_TEST(test_yaw_priority) {
 }
 END_TEST
 
-// Depth hold with the depth sensor's noise (sigma 0.02 m, docs/parameters-sensing.md) on the
+// Depth hold with the depth sensor's noise (sigma 0.02 m, docs/parameters.md) on the
 // estimate: the low-passed depth rate keeps the heave setpoint calm (sd below 0.1 around its
 // buoyancy trim of about sqrt(5.5 / 100.2) = 0.23) and the true depth within a few cm.
 START_TEST(test_depth_with_noise) {

@@ -1,6 +1,6 @@
 // Check suite of the Fossen-form hydrodynamics (sil/hydrodynamics.hpp) and the vehicle
 // parameters (sil/vehicle_params.hpp). Golden values by hand (arithmetic in the comments) from
-// the parameter values of docs/parameters-plant.md:
+// the parameter values of docs/parameters.md:
 //   m = 52 kg, B - W = 5.5 N, W = 52 * 9.81 = 510.12 N, B = 515.62 N, BG = 0.04 m,
 //   rho = 1025, r = 0.115 m, L = 1.6 m, Cd = 1.2, linear damping (5, 10, 10, 2, 5, 5).
 #include <cmath>

@@ -1,7 +1,7 @@
 // Check suite of the plant (sil/plant.hpp): steady speed, drift with the current, added mass in
 // the acceleration from rest, restoring moments, collisions with the funnel (rim hit, straight
 // entry, resting in the tube), long-run stability, determinism and input checks.
-// Golden values are derived by hand in the comments from docs/parameters-plant.md.
+// Golden values are derived by hand in the comments from docs/parameters.md.
 #include <array>
 #include <cmath>
 #include <cstddef>

@@ -12,7 +12,7 @@
  * current. The derivative is taken on the error difference at the fixed step dt_s (first step
  * after reset: 0). Mode DOCK_MODE_CROSS_TRACK (DOCK_FLAG_MODE_CHANGED on the first valid step);
  * DOCK_FLAG_INTEGRATOR_LIMITED / DOCK_FLAG_OUTPUT_SATURATED from the PID; DOCK_FLAG_PAST_STATION
- * when x_B >= 0. Defaults: see docs/parameters-libdock-core.md for their derivation.
+ * when x_B >= 0. Defaults: see docs/parameters.md for their derivation.
  */
 #ifndef LIBDOCK_CROSS_TRACK_H
 #define LIBDOCK_CROSS_TRACK_H

@@ -37,7 +37,7 @@ extern "C" {
 
 #define DOCK_FUZZY_ALONG_BREAKS 6  /**< number of along-range breakpoints */
 
-/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+/** Parameters (defaults in brackets; docs/parameters.md). */
 typedef struct {
     float dt_s;                          /**< guidance step [s] (0.1) */
     float along_breaks_m[DOCK_FUZZY_ALONG_BREAKS]; /**< AR breakpoints b0..b5 [m] (-3, -1, 10, 20, 40, 60), strictly increasing */

@@ -20,7 +20,7 @@
  * Residual offset: away from psi = 0 the body-frame crab of eq. 5 is not the exact compensating
  * angle, so in a steady cross current psi_nc (hence y_B = dx tan(-psi_nc)) must make up the
  * difference: about 0.048 dx for a 0.3 m/s cross current at u_dock = 1 m/s if the surge is through
- * the water, 0.021 dx if it is over ground (docs/parameters-libdock-core.md). The default
+ * the water, 0.021 dx if it is over ground (docs/parameters.md). The default
  * dx = 3.5 m keeps that below 0.2 m; pure pursuit keeps COLA2's 5.5 m.
  */
 #ifndef LIBDOCK_PGCC_H

@@ -13,7 +13,7 @@
  *      u_t = max(u_dock + offset_along_gain * u_c, 0.1 u_dock)
  *    i.e. about the distance the current carries the vehicle across during the final manoeuvre
  *    (4.8 m for v_c = 0.3 m/s, u_c = 0, u_dock = 1 m/s; offset_along_gain fitted on the kinematic
- *    model, docs/parameters-libdock-laws2.md). It is continuous in v_c and 0 without current;
+ *    model, docs/parameters.md). It is continuous in v_c and 0 without current;
  *    when the vehicle is already at (or beyond) y_off, in particular y_off = 0, the slide-out is
  *    skipped and the law goes straight on to SS_PARALLEL.
  *  - DOCK_MODE_SS_SLIDE_OUT: heading held at beta_1 (the PID output at change point 1), surge
@@ -51,7 +51,7 @@ extern "C" {
 #define DOCK_SIDESLIP_INIT_MARKER 0x53534C50u /**< "SSLP" */
 #define DOCK_SIDESLIP_EPS_M 1.0e-3f          /**< floor of the e_x and rho denominators [m] */
 
-/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+/** Parameters (defaults in brackets; docs/parameters.md). */
 typedef struct {
     float dt_s;                    /**< guidance step [s] (0.1) */
     float kp_rad_per_m;            /**< PID kp [rad/m] (0.18) */

@@ -50,7 +50,7 @@ extern "C" {
 #define DOCK_SLIDING_PATH_INIT_MARKER 0x534C4450u /**< "SLDP" */
 #define DOCK_SLIDING_MIN_LENGTH_M 1.0f           /**< shortest sliding line [m] */
 
-/** Parameters (defaults in brackets; docs/parameters-libdock-laws2.md). */
+/** Parameters (defaults in brackets; docs/parameters.md). */
 typedef struct {
     float dt_s;                    /**< guidance step [s] (0.1) */
     float lookahead_m;             /**< ILOS Delta [m] (5.5) */

@@ -4,7 +4,7 @@
 // integral anti-windup, then allocation to the three thrusters with the yaw moment kept ahead of
 // surge, and the inversion of the thrusters' static map into normalised setpoints -1..1.
 //
-// Gains, rates and their sources: docs/parameters-vehicle.md. Frames: docs/conventions.md (body x
+// Gains, rates and their sources: docs/parameters.md. Frames: docs/conventions.md (body x
 // forward, y starboard, z down; heading from +x towards +y).
 #pragma once
 
@@ -34,7 +34,7 @@ struct ThrusterStaticMap {
     double max_back_at(double inflow_mps) const;
 };
 
-/// Every number of the controller (units in the names). Defaults: docs/parameters-vehicle.md.
+/// Every number of the controller (units in the names). Defaults: docs/parameters.md.
 struct LowLevelControlParams {
     double dt_s = 0.10;                     ///< control period (10 Hz) [s]
 

@@ -26,7 +26,7 @@
 namespace sil {
 
 /// Filter parameters. The measurement-noise figures default to the sensor models' (a matched
-/// filter); the rest are tuning values documented in docs/parameters-sensing.md.
+/// filter); the rest are tuning values documented in docs/parameters.md.
 struct NavigationParams {
     double usbl_range_sigma_m = 0.05;          ///< slant-range noise, constant part [m]
     double usbl_range_sigma_per_m = 0.001;     ///< slant-range noise per metre of range [m/m]

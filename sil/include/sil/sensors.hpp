@@ -1,6 +1,6 @@
 // Sensor models of the SIL bench: inverted USBL, DVL (bottom- and water-track, altitude), AHRS
 // (heading, yaw rate) with depth. Truth in, noisy LCM messages out, each sensor on its own seeded
-// stream (seed.hpp). Models and numbers: docs/sensing.md, docs/parameters-sensing.md.
+// stream (seed.hpp). Models and numbers: docs/sensing.md, docs/parameters.md.
 //
 // Use: SensorSuite suite(default_sensor_params(), dt_s, derive_seed(...)); then once per fixed
 // step k (t_s = k * dt_s): const SensorOutputs& out = suite.step(t_s, truth); and publish the
@@ -46,7 +46,7 @@ struct UsblParams {
     double outlier_bearing_max_rad = 15.0 * 3.14159265358979323846 / 180.0; ///< outlier bearing error magnitude, upper bound [rad]
 };
 
-/// Teledyne WHN 600 DVL (values close to its public simulator settings; docs/parameters-sensing.md).
+/// Teledyne WHN 600 DVL (values close to its public simulator settings; docs/parameters.md).
 struct DvlParams {
     double rate_hz = 5.0;                    ///< measurement rate [Hz]
     double bottom_sigma_mps = 0.003;         ///< bottom-track velocity noise per axis [m/s]
@@ -71,7 +71,7 @@ struct SensorParams {
     AhrsDepthParams ahrs_depth;
 };
 
-/// The defaults above (docs/parameters-sensing.md).
+/// The defaults above (docs/parameters.md).
 SensorParams default_sensor_params();
 
 /// Throws std::invalid_argument naming the first bad field (non-finite, negative, out of range).

@@ -1,5 +1,5 @@
 // Parameters of the Sparus II plant: rigid body, added mass, damping, restoring, thrusters.
-// Every number, its unit and its source: docs/parameters-plant.md. Defaults: sil::sparus2_params().
+// Every number, its unit and its source: docs/parameters.md. Defaults: sil::sparus2_params().
 //
 // Body frame {B}: origin at the centre of gravity (CG), x forward along the hull axis, y starboard,
 // z down (Fossen's convention). All coefficients are stored as positive magnitudes; the signs are
@@ -58,7 +58,7 @@ double lamb_k1_prolate_spheroid(double a_m, double b_m);
 /// at U cannot balance the linear damping alone (X_|u|u would be <= 0).
 double calibrate_surge_drag(const VehicleParams& p);
 
-/// The Sparus II with every default of docs/parameters-plant.md, surge drag calibrated.
+/// The Sparus II with every default of docs/parameters.md, surge drag calibrated.
 VehicleParams sparus2_params();
 
 }  // namespace sil
