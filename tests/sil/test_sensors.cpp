@@ -296,7 +296,7 @@ START_TEST(test_suite_schedule_and_latency) {
     sil::SensorSuite suite(sil::default_sensor_params(), dt, sil::derive_seed(2, 1, 40, 0));
     ck_assert_int_eq(suite.steps_per_usbl(), 100);
     ck_assert_int_eq(suite.steps_per_dvl(), 20);
-    ck_assert_int_eq(suite.steps_per_ahrs_depth(), 5);
+    ck_assert_int_eq(suite.steps_per_ahrs_depth(), 10);  // 10 Hz AHRS/depth at a 0.01 s step
     const sil::SensorTruth t = truth_at(-300.0, 0.0, 0.0, 0.0);
     int n_ahrs = 0, n_dvl = 0, n_usbl = 0;
     for (int k = 0; k < 10000; ++k) {  // 100 s
@@ -305,7 +305,7 @@ START_TEST(test_suite_schedule_and_latency) {
         n_ahrs += o.has_ahrs_depth;
         n_dvl += o.has_dvl;
         if (o.has_ahrs_depth) {
-            ck_assert_int_eq(k % 5, 0);
+            ck_assert_int_eq(k % 10, 0);
             ck_assert_int_eq(o.ahrs_depth.utime, std::llround(ts * 1e6));
         }
         if (o.has_dvl) {
@@ -320,7 +320,7 @@ START_TEST(test_suite_schedule_and_latency) {
             ck_assert_int_eq(o.usbl.utime, std::llround(ts * 1e6));
         }
     }
-    ck_assert_int_eq(n_ahrs, 2000);
+    ck_assert_int_eq(n_ahrs, 1000);  // 100 s at 10 Hz
     ck_assert_int_eq(n_dvl, 500);
     ck_assert_int_eq(suite.usbl().stats().pings, 100);
     ck_assert_int_eq(n_usbl, 100 - suite.usbl().stats().dropouts);

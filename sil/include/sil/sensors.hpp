@@ -59,7 +59,7 @@ struct DvlParams {
 
 /// AHRS (IMU + compass) heading and yaw rate, and the pressure depth sensor, one message.
 struct AhrsDepthParams {
-    double rate_hz = 20.0;                   ///< measurement rate [Hz] (assumption)
+    double rate_hz = 10.0;                   ///< measurement rate [Hz] (assumption: the navigation and control rate)
     double heading_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0; ///< heading noise [rad] (Stonefish compass example 0.1 deg)
     double yaw_rate_sigma_radps = 0.001;     ///< yaw-rate noise [rad/s] (assumption)
     double depth_sigma_m = 0.02;             ///< depth noise [m] (assumption)
