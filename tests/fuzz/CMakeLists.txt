@@ -1,9 +1,9 @@
 # libFuzzer over every law's step (ctest label "fuzz"). fuzz.build compiles libdock and the target
 # with clang + -fsanitize=fuzzer,address,undefined in this build directory (a compile separate from
-# the main one); fuzz.<method> runs it for LIBDOCK_FUZZ_SECONDS (default 20) with the method forced;
+# the main one); fuzz.<method> runs it for LIBDOCK_FUZZ_SECONDS (default 30) with the method forced;
 # fuzz.any lets the input choose the method (including the invalid ids 0 and 8: dispatcher paths).
 find_program(LIBDOCK_BASH bash REQUIRED)
-set(LIBDOCK_FUZZ_SECONDS 20 CACHE STRING "Length of each bounded libFuzzer run [s]")
+set(LIBDOCK_FUZZ_SECONDS 30 CACHE STRING "Length of each bounded libFuzzer run [s]")
 set(_fuzz_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 
 add_test(NAME fuzz.build
