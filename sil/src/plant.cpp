@@ -57,6 +57,11 @@ void check_finite_array(const double* v, int n, const char* what) {
 
 }  // namespace
 
+std::mutex& ode_trimesh_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 void ode_thread_init() {
     std::call_once(g_ode_init_once, [] {
         if (dInitODE2(0) == 0) {
@@ -89,6 +94,16 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
         contact_scale_[i] = (vehicle.mass_kg + vehicle.added_mass[i]) / vehicle.mass_kg;
     }
     world_ = dWorldCreate();
+    // ODE 0.16 steps every world through one process-wide default threading object unless the
+    // world has its own; two threads stepping two worlds at once corrupt its job list (ODE
+    // INTERNAL ERROR in ReleaseAJob / WaitWakeup). A self-threaded implementation per world runs
+    // the step's jobs in the calling thread, like the default object (also self-threaded) did.
+    threading_ = dThreadingAllocateSelfThreadedImplementation();
+    if (threading_ == nullptr) {
+        dWorldDestroy(world_);
+        throw std::runtime_error("dThreadingAllocateSelfThreadedImplementation failed");
+    }
+    dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
     dWorldSetGravity(world_, 0.0, 0.0, 0.0);  // weight and buoyancy are in Hydrodynamics::wrench
     dWorldSetERP(world_, 0.2);
     dWorldSetCFM(world_, 1e-9);
@@ -144,6 +159,9 @@ Plant::~Plant() {
     }
     if (world_ != nullptr) {
         dWorldDestroy(world_);
+    }
+    if (threading_ != nullptr) {
+        dThreadingFreeImplementation(threading_);  // after the world that used it
     }
 }
 
@@ -212,10 +230,19 @@ void Plant::substep(double h, const std::array<double, 3>& setpoints, bool near,
 
     int n = 0;
     if (near) {
-        n = dCollide(hull_, station_->geom(), opt_.max_contacts, &contacts_[0].geom, sizeof(dContact));
-        if (station_->end_stop_geom() != nullptr && n < static_cast<int>(contacts_.size())) {
-            const int room = std::min(kEndStopContacts, static_cast<int>(contacts_.size()) - n);
-            n += dCollide(hull_, station_->end_stop_geom(), room, &contacts_[n].geom, sizeof(dContact));
+        {
+            // The capsule-trimesh collider (OPCODE's OBBCollider with its touched-triangle list and
+            // box cache) is one process-wide object in this ODE build: one thread at a time. Its
+            // result depends only on the two geoms' poses and the mesh (temporal coherence is
+            // off), not on which run or thread used it before. The end stop (capsule-box) is
+            // collided under the same lock for simplicity; it costs microseconds, near the
+            // station only.
+            const std::lock_guard<std::mutex> lock(ode_trimesh_mutex());
+            n = dCollide(hull_, station_->geom(), opt_.max_contacts, &contacts_[0].geom, sizeof(dContact));
+            if (station_->end_stop_geom() != nullptr && n < static_cast<int>(contacts_.size())) {
+                const int room = std::min(kEndStopContacts, static_cast<int>(contacts_.size()) - n);
+                n += dCollide(hull_, station_->end_stop_geom(), room, &contacts_[n].geom, sizeof(dContact));
+            }
         }
         const StationParams& sp = station_->params();
         for (int i = 0; i < n; ++i) {

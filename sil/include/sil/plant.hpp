@@ -1,5 +1,7 @@
 // The Sparus II plant: one ODE rigid body carrying the vehicle, Fossen hydrodynamics in Eigen,
-// three thrusters, and the funnel station as collision geometry. One Plant per run and thread.
+// three thrusters, and the funnel station as collision geometry. One Plant per run; plants in
+// different threads may step at the same time (each world has its own step threading, station
+// collisions are serialised by ode_trimesh_mutex(); docs/plant.md, "Threads").
 //
 // Frames: ODE's world frame IS the docking frame {D} (x towards the station, y starboard, z down);
 // ODE gravity is off, weight and buoyancy come from sil::Hydrodynamics. The ODE body's frame is
@@ -18,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 
 #include <ode/ode.h>
 
@@ -34,6 +37,14 @@ constexpr double kPlantStepS = 0.01;
 /// Calls dInitODE2 once per process (thread-safe) and dAllocateODEDataForThread once per calling
 /// thread (its cleanup runs when the thread ends). Plant's constructor calls it; safe to call again.
 void ode_thread_init();
+
+/// The process-wide lock around every dCollide with a trimesh. Debian's ODE 0.16.2 is built
+/// without thread-local storage, so OPCODE's trimesh colliders and their caches are one
+/// process-wide object (g_ccTrimeshCollidersCache; docs/plant.md, "Threads"). Plant::step takes
+/// it around its station collisions; other code that collides with a trimesh while plants run in
+/// other threads must take it too. (Building and destroying trimesh data touch only their own
+/// objects and need no lock.)
+std::mutex& ode_trimesh_mutex();
 
 /// Ground truth after a step (mirrors dock::plant_truth_t and dock::thrusters_t).
 struct PlantTruth {
@@ -110,6 +121,7 @@ private:
     Thrusters thrusters_;
     PlantOptions opt_;
     dWorldID world_ = nullptr;
+    dThreadingImplementationID threading_ = nullptr;  // this world's own step threading (docs/plant.md, "Threads")
     dSpaceID space_ = nullptr;
     dBodyID body_ = nullptr;
     dGeomID hull_ = nullptr;
