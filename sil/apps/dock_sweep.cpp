@@ -1,7 +1,9 @@
 // dock-sweep: the resumable, parallel Monte Carlo sweep of SIL docking runs (docs/sweep.md).
 // The command line and the engine live in sil/src/sweep.cpp; this program gives them the real
-// run function, sil::run_one, and ODE's per-worker set-up. Workers are forked processes by default:
-// Debian's ODE keeps process-wide collision state (docs/sweep.md, "Workers").
+// run function, sil::run_one, and ODE's per-worker set-up. Workers are threads by default (sil::Plant
+// gives each world its own step threading and serialises the station collisions, whose OPCODE
+// colliders Debian's ODE shares process-wide); --workers processes forks instead (docs/sweep.md,
+// "Workers").
 #include "sil/plant.hpp"
 #include "sil/run.hpp"
 #include "sil/sweep.hpp"
@@ -12,5 +14,5 @@ int main(int argc, char** argv) {
     // thread ends); Plant's constructor calls it too, each worker calls it first to fail early.
     return sil::sweep_main(
         argc, argv, [](const sil::RunSpec& spec) { return sil::run_one(spec); }, [] { sil::ode_thread_init(); }, {},
-        sil::WorkerMode::Processes);
+        sil::WorkerMode::Threads);
 }

@@ -6,7 +6,9 @@
 #
 # DOCK_SWEEP: the real dock-sweep or dock-sweep-fake. PYTHON: an interpreter with `lcm`;
 # LCMTYPES_PYTHON_DIR: the directory holding the generated `dock` Python package. The throttle
-# (dock-sweep's testing option) slows the killed sweep so that the kill lands half-way.
+# (dock-sweep's testing option) slows the killed sweep so that the kill lands half-way. The kill and
+# resume run twice: with the default workers (threads) and with --workers processes; the reference
+# sweep is repeated on 1 job and with processes, and all result sets must be the same.
 # Sweep: Level 1, pure-pursuit + pgcc, 2 x 2 currents (+-0.1 m/s), 1 trial, start (-40, 0, 0): 8 runs.
 set -euo pipefail
 
@@ -79,6 +81,14 @@ echo "reference: $n_ref runs in $(echo "$t1 - $t0" | bc) s; $(tail -n 1 "$work/r
 n=$(compare "$work/ref/results.lcmlog" "$work/ref1/results.lcmlog") || fail "2-job and 1-job result sets differ"
 echo "jobs: 2-job and 1-job sweeps hold the same $n results"
 
+# 1d. the same sweep with forked worker processes: the same results as the (default) threads
+"$bin" --out "$work/refp" "${sweep[@]}" --workers processes --quiet 2>"$work/refp.err" ||
+  fail "worker-process reference sweep failed"
+grep -q "2 processes" "$work/refp.err" || fail "--workers processes did not run processes"
+grep -q "2 threads" "$work/ref.err" || fail "the default sweep did not run threads"
+n=$(compare "$work/ref/results.lcmlog" "$work/refp/results.lcmlog") || fail "threads and processes result sets differ"
+echo "workers: the 2-thread and the 2-process sweeps hold the same $n results"
+
 # 1c. the manifest is JSON that a standard parser reads, with the request in it
 "$py" - "$work/ref/manifest.json" <<'PY' || fail "manifest.json does not describe the request"
 import json, sys
@@ -89,46 +99,62 @@ assert m["currents_u_mps"] == [-0.1, 0.1] and m["currents_v_mps"] == [-0.1, 0.1]
 assert m["trials"] == 1 and m["run_count"] == 8 and m["start"]["x_m"] == -40, m
 PY
 
-# 2. the same sweep, throttled, killed with SIGKILL once its first results are on disk
-"$bin" --out "$work/kill" "${sweep[@]}" "${throttle[@]}" --quiet 2>"$work/killed.err" &
-pid=$!
-for _ in $(seq 1 6000); do
-  [[ -s "$work/kill/results.lcmlog" ]] && break
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.02
-done
-workers=$(pgrep -P "$pid" || true)  # the worker processes (dock-sweep's default --workers processes)
-kill -KILL "$pid" 2>/dev/null || fail "the sweep ended before it could be killed (raise --throttle-ms)"
-rc=0
-wait "$pid" 2>/dev/null || rc=$?
-[[ $rc -eq 137 ]] || fail "killed sweep exited with $rc, want 137 (SIGKILL)"
-# the workers die with the sweep (PR_SET_PDEATHSIG): none may keep running
-for w in $workers; do
-  for _ in $(seq 1 250); do kill -0 "$w" 2>/dev/null || break; sleep 0.02; done
-  kill -0 "$w" 2>/dev/null && fail "worker process $w survived the killed sweep"
-done
-n_killed=$(count "$work/kill/results.lcmlog")
-if [[ $n_killed -lt 1 || $n_killed -ge $total ]]; then
-  fail "killed sweep left $n_killed of $total results; the kill must land half-way (adjust --throttle-ms)"
-fi
-size_killed=$(stat -c %s "$work/kill/results.lcmlog")
-# tear the tail as a kill inside a write would: append the first 100 bytes of an event
-head -c 100 "$work/kill/results.lcmlog" >>"$work/kill/results.lcmlog"
-echo "killed: $n_killed of $total results on disk ($size_killed bytes), $(echo $workers | wc -w) worker processes gone, torn tail of 100 bytes appended"
+# 2-4. the same sweep, throttled, killed with SIGKILL once its first results are on disk, its log
+# torn by hand, resumed with the same command, and compared with the reference; once with the
+# default workers (threads) and once with --workers processes (whose workers must die with it).
+kill_and_resume() {
+  local mode=$1 dir=$2
+  local mode_opt=()
+  [[ $mode == default ]] || mode_opt=(--workers "$mode")
+  "$bin" --out "$dir" "${sweep[@]}" "${mode_opt[@]}" "${throttle[@]}" --quiet 2>"$work/killed-$mode.err" &
+  local pid=$!
+  for _ in $(seq 1 6000); do
+    [[ -s "$dir/results.lcmlog" ]] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.02
+  done
+  local workers
+  workers=$(pgrep -P "$pid" || true)  # worker processes (only with --workers processes)
+  if [[ $mode == processes ]]; then
+    [[ $(echo $workers | wc -w) -eq 2 ]] || fail "$mode: expected 2 worker processes, found '$workers'"
+  else
+    [[ -z $workers ]] || fail "$mode: the threads sweep has child processes ($workers)"
+  fi
+  kill -KILL "$pid" 2>/dev/null || fail "$mode: the sweep ended before it could be killed (raise --throttle-ms)"
+  local rc=0
+  wait "$pid" 2>/dev/null || rc=$?
+  [[ $rc -eq 137 ]] || fail "$mode: killed sweep exited with $rc, want 137 (SIGKILL)"
+  # the workers die with the sweep (PR_SET_PDEATHSIG): none may keep running
+  for w in $workers; do
+    for _ in $(seq 1 250); do kill -0 "$w" 2>/dev/null || break; sleep 0.02; done
+    kill -0 "$w" 2>/dev/null && fail "$mode: worker process $w survived the killed sweep"
+  done
+  n_killed=$(count "$dir/results.lcmlog")
+  if [[ $n_killed -lt 1 || $n_killed -ge $total ]]; then
+    fail "$mode: killed sweep left $n_killed of $total results; the kill must land half-way (adjust --throttle-ms)"
+  fi
+  size_killed=$(stat -c %s "$dir/results.lcmlog")
+  # tear the tail as a kill inside a write would: append the first 100 bytes of an event
+  head -c 100 "$dir/results.lcmlog" >>"$dir/results.lcmlog"
+  echo "$mode: killed at $n_killed of $total results on disk ($size_killed bytes), $(echo $workers | wc -w) worker processes gone, torn tail of 100 bytes appended"
 
-# 3. resume with the same command (no throttle)
-"$bin" --out "$work/kill" "${sweep[@]}" 2>"$work/resume.err" || fail "resume failed"
-grep -q "torn event" "$work/resume.err" || fail "resume did not report the torn event"
-grep -q "truncated the file to $size_killed bytes (100 bytes dropped)" "$work/resume.err" ||
-  fail "resume did not truncate to $size_killed bytes"
-grep -q "resuming .*: $n_killed of $total runs already finished, $((total - n_killed)) to run" "$work/resume.err" ||
-  fail "resume did not skip the $n_killed finished runs"
-echo "resume: $(grep 'truncated' "$work/resume.err")"
-echo "resume: $(tail -n 1 "$work/resume.err")"
+  # 3. resume with the same command (no throttle)
+  "$bin" --out "$dir" "${sweep[@]}" "${mode_opt[@]}" 2>"$work/resume-$mode.err" || fail "$mode: resume failed"
+  grep -q "torn event" "$work/resume-$mode.err" || fail "$mode: resume did not report the torn event"
+  grep -q "truncated the file to $size_killed bytes (100 bytes dropped)" "$work/resume-$mode.err" ||
+    fail "$mode: resume did not truncate to $size_killed bytes"
+  grep -q "resuming .*: $n_killed of $total runs already finished, $((total - n_killed)) to run" "$work/resume-$mode.err" ||
+    fail "$mode: resume did not skip the $n_killed finished runs"
+  echo "$mode: resume: $(grep 'truncated' "$work/resume-$mode.err")"
+  echo "$mode: resume: $(tail -n 1 "$work/resume-$mode.err")"
 
-# 4. same set of results as the uninterrupted sweep
-n=$(compare "$work/ref/results.lcmlog" "$work/kill/results.lcmlog") || fail "result sets differ"
-echo "compare: the resumed sweep and the reference hold the same $n results (wall_time_s ignored)"
+  # 4. same set of results as the uninterrupted sweep
+  n=$(compare "$work/ref/results.lcmlog" "$dir/results.lcmlog") || fail "$mode: result sets differ"
+  echo "$mode: compare: the resumed sweep and the reference hold the same $n results (wall_time_s ignored)"
+}
+kill_and_resume processes "$work/kill-processes"
+kill_and_resume default "$work/kill"
+grep -q "2 threads" "$work/resume-default.err" || fail "the default workers are not threads"
 
 # 5. running the finished sweep again runs nothing and leaves the log as it was
 cp "$work/kill/results.lcmlog" "$work/before.lcmlog"

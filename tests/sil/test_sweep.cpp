@@ -966,6 +966,36 @@ START_TEST(test_cli_sweep_resume_mismatch) {
 }
 END_TEST
 
+START_TEST(test_cli_default_workers_are_threads) {
+    // dock-sweep's default --workers is threads: every run executes in this process. A run function
+    // that refuses to run anywhere else passes by default and fails (exit 1) with processes; one
+    // that refuses to run here passes only with --workers processes.
+    TmpDir tmp;
+    const pid_t self = getpid();
+    auto here_only = [self](const sil::RunSpec& s) {
+        if (getpid() != self) throw std::runtime_error("ran in another process");
+        return fake_run(s);
+    };
+    auto elsewhere_only = [self](const sil::RunSpec& s) {
+        if (getpid() == self) throw std::runtime_error("ran in the sweep's own process");
+        return fake_run(s);
+    };
+    const std::vector<std::string> req = {"--trials", "1", "--levels", "1", "--methods", "pgcc", "--grid", "0,0.1",
+                                          "--jobs", "2", "--quiet"};
+    auto cmd = [&](const std::string& dir, std::vector<std::string> extra) {
+        std::vector<std::string> c = {"--out", tmp.sub(dir)};
+        c.insert(c.end(), req.begin(), req.end());
+        c.insert(c.end(), extra.begin(), extra.end());
+        return c;
+    };
+    ck_assert_int_eq(run_cli(cmd("t", {}), here_only), 0);
+    ck_assert_int_eq(run_cli(cmd("t2", {"--workers", "threads"}), here_only), 0);
+    ck_assert_int_eq(run_cli(cmd("p", {"--workers", "processes"}), here_only), 1);
+    ck_assert_int_eq(run_cli(cmd("p2", {"--workers", "processes"}), elsewhere_only), 0);
+    ck_assert_int_eq(run_cli(cmd("t3", {}), elsewhere_only), 1);
+}
+END_TEST
+
 static Suite* sweep_suite() {
     Suite* s = suite_create("sweep");
     struct {
@@ -999,6 +1029,7 @@ static Suite* sweep_suite() {
         {"directory_lock", test_directory_lock},
         {"cli_errors", test_cli_errors},
         {"cli_sweep_resume_mismatch", test_cli_sweep_resume_mismatch},
+        {"cli_default_workers_are_threads", test_cli_default_workers_are_threads},
     };
     for (const auto& c : cases) {
         TCase* tc = tcase_create(c.name);

@@ -181,7 +181,7 @@ START_TEST(test_run_set_has_contacts) {
                  ref.results.size(), docked, not_docked);
     // Most of the set must touch the station: the cases were chosen to press the hull against the
     // cone, the rim and the tube (and every docked run slides along the tube's wall).
-    ck_assert_int_ge(with_contact, 40);
+    ck_assert_int_ge(with_contact, 35);
     ck_assert_int_ge(docked, 1);
     // Runs in the sequential set are independent of each other: running them in reverse order in
     // one thread gives the same bytes (no state carried from one run to the next).

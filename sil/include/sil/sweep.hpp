@@ -138,7 +138,7 @@ using RunFunction = std::function<dock::run_result_t(const RunSpec&)>;
 
 /// How the runs are spread over the cores.
 enum class WorkerMode {
-    Threads,   ///< a std::thread pool in this process (the run function must be thread-safe)
+    Threads,   ///< a std::thread pool in this process (the run function must be thread-safe, as sil::run_one is)
     Processes, ///< forked worker processes, each with its own copy of every library's global state
 };
 /// "threads" / "processes"; throws std::invalid_argument otherwise.
@@ -187,8 +187,9 @@ std::string run_log_path(const std::string& out_dir, const RunKey& key);
 /// The dock-sweep command line (shared by the real program and the test program built with a
 /// fake run function). Returns the process exit code: 0 all runs finished, 1 run error or
 /// interrupted, 2 usage error, 3 manifest mismatch or I/O error.
-/// default_workers: the --workers default of the program.
+/// default_workers: the --workers default of the program (threads: sil::run_one is thread-safe and
+/// gives the same results on any number of threads, docs/sweep.md "Workers").
 int sweep_main(int argc, char** argv, const RunFunction& run, std::function<void()> thread_init = {},
-               std::function<void()> thread_cleanup = {}, WorkerMode default_workers = WorkerMode::Processes);
+               std::function<void()> thread_cleanup = {}, WorkerMode default_workers = WorkerMode::Threads);
 
 }  // namespace sil
