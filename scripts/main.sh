@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build="${BUILD_DIR:-$here/build}"
 out="${OUT:-$here/results/default}"
-trials="${TRIALS:-8}"
+trials="${TRIALS:-10}"
 jobs="$(nproc 2>/dev/null || echo 2)"
 
 bash "$here/scripts/setup.sh"
