@@ -76,16 +76,8 @@ std::vector<sil::RunSpec> contact_run_set() {
     return out;
 }
 
-// The encoded result with wall_time_s cleared: equal bytes <=> every other field bit-identical.
-std::vector<uint8_t> encoded(dock::run_result_t r) {
-    r.wall_time_s = 0.0;
-    std::vector<uint8_t> buf(static_cast<std::size_t>(r.getEncodedSize()));
-    ck_assert_int_eq(r.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
-    return buf;
-}
-
 struct Outcomes {
-    std::vector<std::vector<uint8_t>> bytes;
+    std::vector<std::vector<uint8_t>> bytes;  ///< encoded results with wall_time_s cleared: equal <=> bit-identical
     std::vector<dock::run_result_t> results;
     std::string error;
 };
