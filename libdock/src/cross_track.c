@@ -9,6 +9,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 dock_status_t dock_cross_track_default_params(dock_cross_track_params_t *params)
 {
@@ -75,23 +76,19 @@ dock_status_t dock_cross_track_reset(dock_cross_track_state_t *state)
 dock_status_t dock_cross_track_init(dock_cross_track_state_t *state,
                                     const dock_cross_track_params_t *params)
 {
-    dock_status_t status = DOCK_OK;
-    if (state == NULL) {
-        status = DOCK_E_NULL;
-    } else {
-        status = dock_cross_track_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_cross_track_reset(state);
-        } else {
-            state->init_marker = 0u;
-        }
+    dock_status_t status = (state == NULL) ? DOCK_E_NULL : dock_cross_track_validate(params);
+    if (status == DOCK_OK) {
+        status = dock_cross_track_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return status;
 }
 
+/* 1 when the state is initialised, in one of this law's modes and its PID finite (0 for NULL). */
 static uint8_t xt_state_ok(const dock_cross_track_state_t *state)
 {
-    return ((state->init_marker == DOCK_CROSS_TRACK_INIT_MARKER) &&
+    return ((state != NULL) && (state->init_marker == DOCK_CROSS_TRACK_INIT_MARKER) &&
             ((state->mode == (int32_t)DOCK_MODE_UNINIT) ||
              (state->mode == (int32_t)DOCK_MODE_CROSS_TRACK)) &&
             isfinite(state->pid.integral) && isfinite(state->pid.prev_error))
@@ -103,53 +100,34 @@ dock_status_t dock_cross_track_step(dock_cross_track_state_t *state,
                                     const dock_cross_track_params_t *params,
                                     const dock_input_t *input, dock_output_t *output)
 {
-    dock_status_t status = DOCK_OK;
-    if (output == NULL) {
-        status = DOCK_E_NULL;
-    } else if ((state == NULL) || (params == NULL) || (input == NULL)) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_NULL;
-    } else if (xt_state_ok(state) == 0u) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_STATE;
-    } else {
-        status = dock_cross_track_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_input_check(input);
-        }
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok = xt_state_ok(state);
+    /* The safe output holds the last output only when every argument is given and the state is
+     * trusted. */
+    dock_status_t status = dock_law_step_check(
+        args_ok, state_ok, dock_cross_track_validate(params),
+        DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input, output);
+    if (status == DOCK_OK) {
+        uint32_t flags = 0u;
+        float u = 0.0f;
+        float psi_d = 0.0f;
+        dock_pid_params_t pid;
+        dock_pid_state_t pid_next = state->pid;
+        xt_pid_params(params, &pid);
+        /* eq. 8: e = y_B. |y_B| <= DOCK_MAX_ABS_POSITION_M < DOCK_PID_MAX_ABS_ERROR and dt_s
+         * was validated, so the PID step cannot fail here; its status is still honoured. */
+        status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
         if (status != DOCK_OK) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
+            (void)dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, status);
         } else {
-            uint32_t flags = 0u;
-            float u = 0.0f;
-            float psi_d = 0.0f;
-            dock_pid_params_t pid;
-            dock_pid_state_t pid_next = state->pid;
-            xt_pid_params(params, &pid);
-            /* eq. 8: e = y_B. |y_B| <= DOCK_MAX_ABS_POSITION_M < DOCK_PID_MAX_ABS_ERROR and dt_s
-             * was validated, so the PID step cannot fail here; its status is still honoured. */
-            status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
-            if (status != DOCK_OK) {
-                (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                       state->mode, output);
-            } else {
-                (void)dock_angle_wrap(-u, &psi_d); /* e > 0 -> psi_d < 0: back to the line */
-                if (state->mode != (int32_t)DOCK_MODE_CROSS_TRACK) {
-                    flags |= DOCK_FLAG_MODE_CHANGED;
-                }
-                if (input->x_m >= 0.0f) {
-                    flags |= DOCK_FLAG_PAST_STATION;
-                }
-                state->pid = pid_next;
-                state->mode = (int32_t)DOCK_MODE_CROSS_TRACK;
-                state->last_heading_ref_rad = psi_d;
-                state->has_output = 1u;
-                output->heading_ref_rad = psi_d;
-                output->surge_ref_mps = input->dock_speed_mps;
-                output->mode = state->mode;
-                output->flags = flags;
-            }
+            (void)dock_angle_wrap(-u, &psi_d); /* e > 0 -> psi_d < 0: back to the line */
+            status = dock_law_output(state->mode, (int32_t)DOCK_MODE_CROSS_TRACK, psi_d,
+                                     input->dock_speed_mps, flags, input, output);
+            state->pid = pid_next;
+            state->mode = (int32_t)DOCK_MODE_CROSS_TRACK;
+            state->last_heading_ref_rad = psi_d;
+            state->has_output = 1u;
         }
     }
     return status;

@@ -10,6 +10,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 /* 1 for v <= lo, 0 for v >= hi, linear in between (lo < hi, checked by validate). */
 static float ramp_down(float v, float lo, float hi)
@@ -142,16 +143,11 @@ dock_status_t dock_fuzzy_reset(dock_fuzzy_state_t *state)
 
 dock_status_t dock_fuzzy_init(dock_fuzzy_state_t *state, const dock_fuzzy_params_t *params)
 {
-    dock_status_t st;
-    if (state == NULL) {
-        st = DOCK_E_NULL;
-    } else {
-        st = dock_fuzzy_validate(params);
-        if (st == DOCK_OK) {
-            st = dock_fuzzy_reset(state);
-        } else {
-            state->init_marker = 0u; /* an init that failed leaves an unusable state */
-        }
+    dock_status_t st = (state == NULL) ? DOCK_E_NULL : dock_fuzzy_validate(params);
+    if (st == DOCK_OK) {
+        st = dock_fuzzy_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return st;
 }
@@ -228,34 +224,17 @@ dock_status_t dock_fuzzy_firing(const dock_fuzzy_params_t *params, float along_r
     return st;
 }
 
-/* Writes the safe output for a rejected step; the state is not modified. */
-static dock_status_t reject(const dock_fuzzy_state_t *state, const dock_input_t *input,
-                            dock_output_t *output, dock_status_t why)
-{
-    if (output != NULL) {
-        if ((state != NULL) && (state->init_marker == DOCK_FUZZY_INIT_MARKER)) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
-        } else {
-            (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        }
-    }
-    return why;
-}
-
 dock_status_t dock_fuzzy_step(dock_fuzzy_state_t *state, const dock_fuzzy_params_t *params,
                               const dock_input_t *input, dock_output_t *output)
 {
-    dock_status_t st;
-    if ((state == NULL) || (params == NULL) || (input == NULL) || (output == NULL)) {
-        st = reject(state, input, output, DOCK_E_NULL);
-    } else if (state->init_marker != DOCK_FUZZY_INIT_MARKER) {
-        st = reject(state, input, output, DOCK_E_STATE);
-    } else if ((st = dock_fuzzy_validate(params)) != DOCK_OK) {
-        st = reject(state, input, output, st);
-    } else if ((st = dock_input_check(input)) != DOCK_OK) {
-        st = reject(state, input, output, st);
-    } else {
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok =
+        ((state != NULL) && (state->init_marker == DOCK_FUZZY_INIT_MARKER)) ? 1u : 0u;
+    /* An initialised state holds its last output, even when another argument is NULL. */
+    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_fuzzy_validate(params),
+                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
+    if (st == DOCK_OK) {
         float w[DOCK_FUZZY_NUM_SECTIONS];
         const float ar = -input->x_m;
         const float cr = input->y_m;
@@ -312,28 +291,15 @@ dock_status_t dock_fuzzy_step(dock_fuzzy_state_t *state, const dock_fuzzy_params
         }
         if ((st != DOCK_OK) || !isfinite(heading) || !isfinite(surge)) {
             /* Cannot happen with validated params and a checked input; kept as a guard. */
-            st = reject(state, input, output, DOCK_E_INPUT_RANGE);
+            st = dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, DOCK_E_INPUT_RANGE);
         } else {
             mode = (int32_t)DOCK_MODE_FUZZY_SECTION_BASE + dominant;
-            if (mode != state->mode) {
-                flags |= DOCK_FLAG_MODE_CHANGED;
-            }
-            if (input->x_m >= 0.0f) {
-                flags |= DOCK_FLAG_PAST_STATION;
-            }
-            if ((input->current_x_mps * input->current_x_mps) +
-                    (input->current_y_mps * input->current_y_mps) >=
-                input->dock_speed_mps * input->dock_speed_mps) {
-                flags |= DOCK_FLAG_CURRENT_EXCEEDS_SPEED;
-            }
+            (void)dock_law_current_flag(input, &flags);
+            st = dock_law_output(state->mode, mode, heading, surge, flags, input, output);
             (void)memcpy(state->firing, w, sizeof(state->firing));
             state->mode = mode;
             state->last_heading_ref_rad = heading;
             state->has_output = 1u;
-            output->heading_ref_rad = heading;
-            output->surge_ref_mps = surge;
-            output->mode = mode;
-            output->flags = flags;
         }
     }
     return st;

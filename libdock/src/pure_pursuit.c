@@ -9,6 +9,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 dock_status_t dock_pure_pursuit_default_params(dock_pure_pursuit_params_t *params)
 {
@@ -54,23 +55,19 @@ dock_status_t dock_pure_pursuit_reset(dock_pure_pursuit_state_t *state)
 dock_status_t dock_pure_pursuit_init(dock_pure_pursuit_state_t *state,
                                      const dock_pure_pursuit_params_t *params)
 {
-    dock_status_t status = DOCK_OK;
-    if (state == NULL) {
-        status = DOCK_E_NULL;
-    } else {
-        status = dock_pure_pursuit_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_pure_pursuit_reset(state);
-        } else {
-            state->init_marker = 0u;
-        }
+    dock_status_t status = (state == NULL) ? DOCK_E_NULL : dock_pure_pursuit_validate(params);
+    if (status == DOCK_OK) {
+        status = dock_pure_pursuit_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return status;
 }
 
+/* 1 when the state is initialised and in one of this law's modes (0 for NULL). */
 static uint8_t pp_state_ok(const dock_pure_pursuit_state_t *state)
 {
-    return ((state->init_marker == DOCK_PURE_PURSUIT_INIT_MARKER) &&
+    return ((state != NULL) && (state->init_marker == DOCK_PURE_PURSUIT_INIT_MARKER) &&
             ((state->mode == (int32_t)DOCK_MODE_UNINIT) ||
              (state->mode == (int32_t)DOCK_MODE_PURSUIT)))
                ? 1u
@@ -81,42 +78,23 @@ dock_status_t dock_pure_pursuit_step(dock_pure_pursuit_state_t *state,
                                      const dock_pure_pursuit_params_t *params,
                                      const dock_input_t *input, dock_output_t *output)
 {
-    dock_status_t status = DOCK_OK;
-    if (output == NULL) {
-        status = DOCK_E_NULL;
-    } else if ((state == NULL) || (params == NULL) || (input == NULL)) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_NULL;
-    } else if (pp_state_ok(state) == 0u) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_STATE;
-    } else {
-        status = dock_pure_pursuit_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_input_check(input);
-        }
-        if (status != DOCK_OK) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
-        } else {
-            uint32_t flags = 0u;
-            float psi_d = 0.0f;
-            /* eqs. 1-3: P_p = (x_B + dx, 0); psi_d = atan2(0 - y_B, dx) in (-pi/2, pi/2). */
-            (void)dock_angle_wrap(atan2f(-input->y_m, params->lookahead_m), &psi_d);
-            if (state->mode != (int32_t)DOCK_MODE_PURSUIT) {
-                flags |= DOCK_FLAG_MODE_CHANGED;
-            }
-            if (input->x_m >= 0.0f) {
-                flags |= DOCK_FLAG_PAST_STATION;
-            }
-            state->mode = (int32_t)DOCK_MODE_PURSUIT;
-            state->last_heading_ref_rad = psi_d;
-            state->has_output = 1u;
-            output->heading_ref_rad = psi_d;
-            output->surge_ref_mps = input->dock_speed_mps;
-            output->mode = state->mode;
-            output->flags = flags;
-        }
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok = pp_state_ok(state);
+    /* The safe output holds the last output only when every argument is given and the state is
+     * trusted. */
+    dock_status_t status = dock_law_step_check(
+        args_ok, state_ok, dock_pure_pursuit_validate(params),
+        DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input, output);
+    if (status == DOCK_OK) {
+        float psi_d = 0.0f;
+        /* eqs. 1-3: P_p = (x_B + dx, 0); psi_d = atan2(0 - y_B, dx) in (-pi/2, pi/2). */
+        (void)dock_angle_wrap(atan2f(-input->y_m, params->lookahead_m), &psi_d);
+        status = dock_law_output(state->mode, (int32_t)DOCK_MODE_PURSUIT, psi_d,
+                                 input->dock_speed_mps, 0u, input, output);
+        state->mode = (int32_t)DOCK_MODE_PURSUIT;
+        state->last_heading_ref_rad = psi_d;
+        state->has_output = 1u;
     }
     return status;
 }

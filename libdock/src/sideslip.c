@@ -9,6 +9,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 #define SS_HALF_PI 1.57079632679489662f
 
@@ -134,32 +135,13 @@ dock_status_t dock_sideslip_reset(dock_sideslip_state_t *state)
 
 dock_status_t dock_sideslip_init(dock_sideslip_state_t *state, const dock_sideslip_params_t *params)
 {
-    dock_status_t st;
-    if (state == NULL) {
-        st = DOCK_E_NULL;
-    } else {
-        st = dock_sideslip_validate(params);
-        if (st == DOCK_OK) {
-            st = dock_sideslip_reset(state);
-        } else {
-            state->init_marker = 0u;
-        }
+    dock_status_t st = (state == NULL) ? DOCK_E_NULL : dock_sideslip_validate(params);
+    if (st == DOCK_OK) {
+        st = dock_sideslip_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return st;
-}
-
-static dock_status_t ss_reject(const dock_sideslip_state_t *state, const dock_input_t *input,
-                               dock_output_t *output, dock_status_t why)
-{
-    if (output != NULL) {
-        if ((state != NULL) && (state->init_marker == DOCK_SIDESLIP_INIT_MARKER)) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
-        } else {
-            (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        }
-    }
-    return why;
 }
 
 /* Offset of the parallel path, on the side the current comes from (see sideslip.h):
@@ -216,16 +198,14 @@ static float ss_final_heading(const dock_sideslip_params_t *p, const dock_sidesl
 dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sideslip_params_t *params,
                                  const dock_input_t *input, dock_output_t *output)
 {
-    dock_status_t st;
-    if ((state == NULL) || (params == NULL) || (input == NULL) || (output == NULL)) {
-        st = ss_reject(state, input, output, DOCK_E_NULL);
-    } else if (state->init_marker != DOCK_SIDESLIP_INIT_MARKER) {
-        st = ss_reject(state, input, output, DOCK_E_STATE);
-    } else if ((st = dock_sideslip_validate(params)) != DOCK_OK) {
-        st = ss_reject(state, input, output, st);
-    } else if ((st = dock_input_check(input)) != DOCK_OK) {
-        st = ss_reject(state, input, output, st);
-    } else {
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok =
+        ((state != NULL) && (state->init_marker == DOCK_SIDESLIP_INIT_MARKER)) ? 1u : 0u;
+    /* An initialised state holds its last output, even when another argument is NULL. */
+    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_sideslip_validate(params),
+                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
+    if (st == DOCK_OK) {
         dock_sideslip_state_t s = *state; /* work on a copy: the state changes only on success */
         dock_pid_params_t pid;
         const float x = input->x_m;
@@ -318,27 +298,14 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
             st = dock_angle_wrap(heading, &heading);
         }
         if ((st != DOCK_OK) || !isfinite(heading) || !isfinite(surge)) {
-            st = ss_reject(state, input, output, (st != DOCK_OK) ? st : DOCK_E_INPUT_RANGE);
+            st = dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, (st != DOCK_OK) ? st : DOCK_E_INPUT_RANGE);
         } else {
-            if (mode != state->mode) {
-                flags |= DOCK_FLAG_MODE_CHANGED;
-            }
-            if (x >= 0.0f) {
-                flags |= DOCK_FLAG_PAST_STATION;
-            }
-            if ((input->current_x_mps * input->current_x_mps) +
-                    (input->current_y_mps * input->current_y_mps) >=
-                u_dock * u_dock) {
-                flags |= DOCK_FLAG_CURRENT_EXCEEDS_SPEED;
-            }
+            (void)dock_law_current_flag(input, &flags);
+            st = dock_law_output(state->mode, mode, heading, surge, flags, input, output);
             s.mode = mode;
             s.last_heading_ref_rad = heading;
             s.has_output = 1u;
             *state = s;
-            output->heading_ref_rad = heading;
-            output->surge_ref_mps = surge;
-            output->mode = mode;
-            output->flags = flags;
         }
     }
     return st;

@@ -10,6 +10,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 #define SP_TWO_OVER_PI 0.636619772367581343f
 
@@ -122,48 +123,27 @@ dock_status_t dock_sliding_path_reset(dock_sliding_path_state_t *state)
 dock_status_t dock_sliding_path_init(dock_sliding_path_state_t *state,
                                      const dock_sliding_path_params_t *params)
 {
-    dock_status_t st;
-    if (state == NULL) {
-        st = DOCK_E_NULL;
-    } else {
-        st = dock_sliding_path_validate(params);
-        if (st == DOCK_OK) {
-            st = dock_sliding_path_reset(state);
-        } else {
-            state->init_marker = 0u;
-        }
+    dock_status_t st = (state == NULL) ? DOCK_E_NULL : dock_sliding_path_validate(params);
+    if (st == DOCK_OK) {
+        st = dock_sliding_path_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return st;
-}
-
-static dock_status_t sp_reject(const dock_sliding_path_state_t *state, const dock_input_t *input,
-                               dock_output_t *output, dock_status_t why)
-{
-    if (output != NULL) {
-        if ((state != NULL) && (state->init_marker == DOCK_SLIDING_PATH_INIT_MARKER)) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
-        } else {
-            (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        }
-    }
-    return why;
 }
 
 dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
                                      const dock_sliding_path_params_t *params,
                                      const dock_input_t *input, dock_output_t *output)
 {
-    dock_status_t st;
-    if ((state == NULL) || (params == NULL) || (input == NULL) || (output == NULL)) {
-        st = sp_reject(state, input, output, DOCK_E_NULL);
-    } else if (state->init_marker != DOCK_SLIDING_PATH_INIT_MARKER) {
-        st = sp_reject(state, input, output, DOCK_E_STATE);
-    } else if ((st = dock_sliding_path_validate(params)) != DOCK_OK) {
-        st = sp_reject(state, input, output, st);
-    } else if ((st = dock_input_check(input)) != DOCK_OK) {
-        st = sp_reject(state, input, output, st);
-    } else {
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok =
+        ((state != NULL) && (state->init_marker == DOCK_SLIDING_PATH_INIT_MARKER)) ? 1u : 0u;
+    /* An initialised state holds its last output, even when another argument is NULL. */
+    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_sliding_path_validate(params),
+                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
+    if (st == DOCK_OK) {
         dock_sliding_path_state_t s = *state; /* the state changes only on success */
         dock_ilos_params_t ilos;
         dock_hysteresis_params_t band;
@@ -251,25 +231,14 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
             /* in range (a NaN cannot reach here: every operand is checked and bounded) */
         }
         if ((st != DOCK_OK) || !isfinite(heading) || !isfinite(surge)) {
-            st = sp_reject(state, input, output, (st != DOCK_OK) ? st : DOCK_E_INPUT_RANGE);
+            st = dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, (st != DOCK_OK) ? st : DOCK_E_INPUT_RANGE);
         } else {
-            if (mode != state->mode) {
-                flags |= DOCK_FLAG_MODE_CHANGED;
-            }
-            if (x >= 0.0f) {
-                flags |= DOCK_FLAG_PAST_STATION;
-            }
-            if (((u_c * u_c) + (v_c * v_c)) >= (u_dock * u_dock)) {
-                flags |= DOCK_FLAG_CURRENT_EXCEEDS_SPEED;
-            }
+            (void)dock_law_current_flag(input, &flags);
+            st = dock_law_output(state->mode, mode, heading, surge, flags, input, output);
             s.mode = mode;
             s.last_heading_ref_rad = heading;
             s.has_output = 1u;
             *state = s;
-            output->heading_ref_rad = heading;
-            output->surge_ref_mps = surge;
-            output->mode = mode;
-            output->flags = flags;
         }
     }
     return st;

@@ -9,6 +9,7 @@
 
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
+#include "dock_law_common.h"
 
 dock_status_t dock_touchdown_default_params(dock_touchdown_params_t *params)
 {
@@ -83,23 +84,20 @@ dock_status_t dock_touchdown_reset(dock_touchdown_state_t *state)
 dock_status_t dock_touchdown_init(dock_touchdown_state_t *state,
                                   const dock_touchdown_params_t *params)
 {
-    dock_status_t status = DOCK_OK;
-    if (state == NULL) {
-        status = DOCK_E_NULL;
-    } else {
-        status = dock_touchdown_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_touchdown_reset(state);
-        } else {
-            state->init_marker = 0u;
-        }
+    dock_status_t status = (state == NULL) ? DOCK_E_NULL : dock_touchdown_validate(params);
+    if (status == DOCK_OK) {
+        status = dock_touchdown_reset(state);
+    } else if (state != NULL) {
+        state->init_marker = 0u; /* an init that failed leaves an unusable state */
     }
     return status;
 }
 
+/* 1 when the state is initialised, in one of this law's modes and its fields finite (0 for
+ * NULL). */
 static uint8_t td_state_ok(const dock_touchdown_state_t *state)
 {
-    return ((state->init_marker == DOCK_TOUCHDOWN_INIT_MARKER) &&
+    return ((state != NULL) && (state->init_marker == DOCK_TOUCHDOWN_INIT_MARKER) &&
             ((state->mode == (int32_t)DOCK_MODE_UNINIT) ||
              (state->mode == (int32_t)DOCK_MODE_TD_CROSS_TRACK) ||
              (state->mode == (int32_t)DOCK_MODE_TD_FINAL_ALIGN)) &&
@@ -131,72 +129,55 @@ dock_status_t dock_touchdown_step(dock_touchdown_state_t *state,
                                   const dock_touchdown_params_t *params, const dock_input_t *input,
                                   dock_output_t *output)
 {
-    dock_status_t status = DOCK_OK;
-    if (output == NULL) {
-        status = DOCK_E_NULL;
-    } else if ((state == NULL) || (params == NULL) || (input == NULL)) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_NULL;
-    } else if (td_state_ok(state) == 0u) {
-        (void)dock_safe_output(0.0f, 0u, input, (int32_t)DOCK_MODE_UNINIT, output);
-        status = DOCK_E_STATE;
-    } else {
-        status = dock_touchdown_validate(params);
-        if (status == DOCK_OK) {
-            status = dock_input_check(input);
-        }
-        if (status == DOCK_OK) {
-            uint32_t flags = 0u;
-            float psi_d = 0.0f;
-            float beta = state->beta_rad;
-            float d_f = state->d_f_m;
-            int32_t mode = state->mode;
-            dock_pid_state_t pid_next = state->pid;
-            const float d = -input->x_m; /* eq. 9 */
-            if (mode != (int32_t)DOCK_MODE_TD_FINAL_ALIGN) {
-                float u = 0.0f;
-                dock_pid_params_t pid;
-                td_pid_params(params, &pid);
-                /* Cannot fail: |y_B| and dt_s are within the PID's ranges (checked above). */
-                status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
-                (void)dock_angle_wrap(-u, &beta); /* cross-track sign: e > 0 -> beta < 0 */
-                /* eqs. 11-12: d_f = k |beta pi u_dock / (2 r_max)| */
-                d_f = params->margin_k *
-                      fabsf((beta * DOCK_PI_F * input->dock_speed_mps) /
-                            (2.0f * params->yaw_rate_max_radps));
-                if (d <= d_f) {
-                    mode = (int32_t)DOCK_MODE_TD_FINAL_ALIGN; /* latched; beta, d_f frozen */
-                    psi_d = td_final_heading(beta, d_f, d);
-                } else {
-                    mode = (int32_t)DOCK_MODE_TD_CROSS_TRACK;
-                    psi_d = beta;
-                }
-            } else {
+    const uint8_t args_ok =
+        ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
+    const uint8_t state_ok = td_state_ok(state);
+    /* The safe output holds the last output only when every argument is given and the state is
+     * trusted. */
+    dock_status_t status = dock_law_step_check(
+        args_ok, state_ok, dock_touchdown_validate(params),
+        DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input, output);
+    if (status == DOCK_OK) {
+        uint32_t flags = 0u;
+        float psi_d = 0.0f;
+        float beta = state->beta_rad;
+        float d_f = state->d_f_m;
+        int32_t mode = state->mode;
+        dock_pid_state_t pid_next = state->pid;
+        const float d = -input->x_m; /* eq. 9 */
+        if (mode != (int32_t)DOCK_MODE_TD_FINAL_ALIGN) {
+            float u = 0.0f;
+            dock_pid_params_t pid;
+            td_pid_params(params, &pid);
+            /* Cannot fail: |y_B| and dt_s are within the PID's ranges (checked above). */
+            status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
+            (void)dock_angle_wrap(-u, &beta); /* cross-track sign: e > 0 -> beta < 0 */
+            /* eqs. 11-12: d_f = k |beta pi u_dock / (2 r_max)| */
+            d_f = params->margin_k *
+                  fabsf((beta * DOCK_PI_F * input->dock_speed_mps) /
+                        (2.0f * params->yaw_rate_max_radps));
+            if (d <= d_f) {
+                mode = (int32_t)DOCK_MODE_TD_FINAL_ALIGN; /* latched; beta, d_f frozen */
                 psi_d = td_final_heading(beta, d_f, d);
+            } else {
+                mode = (int32_t)DOCK_MODE_TD_CROSS_TRACK;
+                psi_d = beta;
             }
-            if (status == DOCK_OK) {
-                (void)dock_angle_wrap(psi_d, &psi_d);
-                if (mode != state->mode) {
-                    flags |= DOCK_FLAG_MODE_CHANGED;
-                }
-                if (input->x_m >= 0.0f) {
-                    flags |= DOCK_FLAG_PAST_STATION;
-                }
-                state->pid = pid_next;
-                state->beta_rad = beta;
-                state->d_f_m = d_f;
-                state->mode = mode;
-                state->last_heading_ref_rad = psi_d;
-                state->has_output = 1u;
-                output->heading_ref_rad = psi_d;
-                output->surge_ref_mps = input->dock_speed_mps;
-                output->mode = mode;
-                output->flags = flags;
-            }
+        } else {
+            psi_d = td_final_heading(beta, d_f, d);
         }
         if (status != DOCK_OK) {
-            (void)dock_safe_output(state->last_heading_ref_rad, state->has_output, input,
-                                   state->mode, output);
+            (void)dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, status);
+        } else {
+            (void)dock_angle_wrap(psi_d, &psi_d);
+            status = dock_law_output(state->mode, mode, psi_d, input->dock_speed_mps, flags, input,
+                                     output);
+            state->pid = pid_next;
+            state->beta_rad = beta;
+            state->d_f_m = d_f;
+            state->mode = mode;
+            state->last_heading_ref_rad = psi_d;
+            state->has_output = 1u;
         }
     }
     return status;
