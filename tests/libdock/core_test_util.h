@@ -57,6 +57,35 @@ static inline dock_input_t core_input(float x, float y, float psi, float cx, flo
     return in;
 }
 
+/* Extreme but valid inputs: every combination of positions up to the 1e5 m input limit, currents
+ * up to the 50 m/s limit and u_dock from 1e-6 to 50 m/s (7 x, 5 y, 5 current, 4 u_dock values),
+ * case n = ((a * 5 + b) * 5 + c) * 4 + d for x = xs[a], y = ys[b], current cs[c], u_dock us[d].
+ * Stepped in sequence through one state, the phases change in between. */
+#define CORE_N_EXTREME_INPUTS (7 * 5 * 5 * 4)
+
+static inline dock_input_t core_extreme_input(int n)
+{
+    static const float xs[] = {-1.0e5f, -300.0f, -20.5f, -0.7f, 0.0f, 5.0f, 1.0e5f};
+    static const float ys[] = {-1.0e5f, -10.0f, 0.0f, 0.3f, 1.0e5f};
+    static const float cs[] = {-50.0f, -0.57f, 0.0f, 0.4f, 50.0f};
+    static const float us[] = {1.0e-6f, 0.3f, 1.0f, 50.0f};
+    const size_t a = (size_t)(n / 100);
+    const size_t b = (size_t)((n / 20) % 5);
+    const size_t c = (size_t)((n / 4) % 5);
+    const size_t d = (size_t)(n % 4);
+    dock_input_t in;
+    in.x_m = xs[a];
+    in.y_m = ys[b];
+    in.heading_rad = (float)n * 0.37f;
+    in.vel_x_mps = cs[c];
+    in.vel_y_mps = -cs[c];
+    in.yaw_rate_radps = 0.1f;
+    in.current_x_mps = cs[(c + d) % 5u];
+    in.current_y_mps = cs[c];
+    in.dock_speed_mps = us[d];
+    return in;
+}
+
 /** 1 when every float of the output is finite and the heading is in [-pi, pi). */
 static inline int core_output_ok(const dock_output_t *out)
 {
@@ -80,6 +109,15 @@ static inline int core_float_same(float a, float b)
 
 /* ---- generic checks over one law's init / step (each law's suite supplies wrappers) ---------- */
 #include <check.h>
+
+/** The checks of one step of the extreme-input sequence (case n): the output is finite, the heading
+ * is in [-pi, pi) and 0 <= surge <= surge_max_mps. */
+static inline void core_check_extreme_output(const dock_output_t *out, float surge_max_mps, int n)
+{
+    ck_assert_msg(isfinite(out->heading_ref_rad) && isfinite(out->surge_ref_mps), "case %d", n);
+    ck_assert_msg(out->heading_ref_rad >= -3.1415927f && out->heading_ref_rad < 3.1415927f, "case %d", n);
+    ck_assert_msg(out->surge_ref_mps >= 0.0f && out->surge_ref_mps <= surge_max_mps, "case %d", n);
+}
 
 typedef union {
     unsigned char bytes[512];

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core_test_util.h"
 #include "libdock/dock_common.h"
 #include "libdock/sideslip.h"
 
@@ -590,43 +591,19 @@ END_TEST
 
 /* ---- extreme but valid inputs: always DOCK_OK, finite and bounded outputs ----------------- */
 
-/* Every combination of extreme values (positions up to the 1e5 m input limit, currents up to the
- * 50 m/s limit, u_dock from 1e-6 to 50 m/s), stepped in sequence through one state so that the
- * phases change in between. */
+/* Every combination of extreme values (core_extreme_input), stepped in sequence through one state
+ * so that the phases change in between. */
 START_TEST(extreme_inputs_finite)
 {
-    static const float xs[] = {-1.0e5f, -300.0f, -20.5f, -0.7f, 0.0f, 5.0f, 1.0e5f};
-    static const float ys[] = {-1.0e5f, -10.0f, 0.0f, 0.3f, 1.0e5f};
-    static const float cs[] = {-50.0f, -0.57f, 0.0f, 0.4f, 50.0f};
-    static const float us[] = {1.0e-6f, 0.3f, 1.0f, 50.0f};
     dock_sideslip_params_t p;
     dock_sideslip_state_t s;
-    size_t a, b, c, d;
-    int n = 0;
+    int n;
     init_default(&s, &p);
-    for (a = 0; a < sizeof(xs) / sizeof(xs[0]); ++a) {
-        for (b = 0; b < sizeof(ys) / sizeof(ys[0]); ++b) {
-            for (c = 0; c < sizeof(cs) / sizeof(cs[0]); ++c) {
-                for (d = 0; d < sizeof(us) / sizeof(us[0]); ++d) {
-                    dock_input_t in;
-                    dock_output_t out;
-                    in.x_m = xs[a];
-                    in.y_m = ys[b];
-                    in.heading_rad = (float)n * 0.37f;
-                    in.vel_x_mps = cs[c];
-                    in.vel_y_mps = -cs[c];
-                    in.yaw_rate_radps = 0.1f;
-                    in.current_x_mps = cs[(c + d) % 5u];
-                    in.current_y_mps = cs[c];
-                    in.dock_speed_mps = us[d];
-                    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
-                    ck_assert_msg(isfinite(out.heading_ref_rad) && isfinite(out.surge_ref_mps), "case %d", n);
-                    ck_assert_msg(out.heading_ref_rad >= -3.1415927f && out.heading_ref_rad < 3.1415927f, "case %d", n);
-                    ck_assert_msg(out.surge_ref_mps >= 0.0f && out.surge_ref_mps <= p.surge_max_mps, "case %d", n);
-                    ++n;
-                }
-            }
-        }
+    for (n = 0; n < CORE_N_EXTREME_INPUTS; ++n) {
+        const dock_input_t in = core_extreme_input(n);
+        dock_output_t out;
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        core_check_extreme_output(&out, p.surge_max_mps, n);
     }
 }
 END_TEST
