@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core_test_util.h"
+#include "law_test_util.h"
 #include "libdock/dock_common.h"
 #include "libdock/fuzzy.h"
 
@@ -410,57 +411,7 @@ START_TEST(bad_input_safe_output)
 }
 END_TEST
 
-/* ---- closed loop (quick kinematic check; the official one is test_closed_loop.c) ------------ */
-
-/* Unicycle: first-order heading response (tau 1 s, |r| <= 0.3 rad/s), through-water speed along
- * the body axis u_w = clamp(surge_ref - u_c^B, 0, 1.54), drift by a uniform current; Euler at the
- * guidance step 0.1 s. Returns y where the reference point crosses the mouth plane x = -0.7 m. */
-static double fz_wrap(double a)
-{
-    double w = fmod(a + 3.14159265358979323846, 2.0 * 3.14159265358979323846);
-    if (w < 0.0) {
-        w += 2.0 * 3.14159265358979323846;
-    }
-    return w - 3.14159265358979323846;
-}
-
-static int closed_loop(double u_dock, double y0, double cx, double cy, double *y_e, double *psi_e)
-{
-    dock_fuzzy_params_t p;
-    dock_fuzzy_state_t s;
-    double x = -300.0, y = y0, psi = 0.0, r = 0.0, vx = u_dock + cx, vy = cy;
-    int k;
-    int crossed = 0;
-    init_default(&s, &p);
-    for (k = 0; (k < 40000) && !crossed; ++k) {
-        dock_input_t in;
-        dock_output_t out;
-        double x0 = x, y_prev = y, psi_prev = psi, ucb, uw;
-        in.x_m = (float)x; in.y_m = (float)y; in.heading_rad = (float)psi;
-        in.vel_x_mps = (float)vx; in.vel_y_mps = (float)vy; in.yaw_rate_radps = (float)r;
-        in.current_x_mps = (float)cx; in.current_y_mps = (float)cy; in.dock_speed_mps = (float)u_dock;
-        ck_assert_int_eq(dock_fuzzy_step(&s, &p, &in, &out), DOCK_OK);
-        ck_assert(isfinite(out.heading_ref_rad) && isfinite(out.surge_ref_mps));
-        ck_assert(out.surge_ref_mps >= 0.0f && out.surge_ref_mps <= p.surge_max_mps);
-        r = fz_wrap((double)out.heading_ref_rad - psi) / 1.0;
-        r = (r > 0.3) ? 0.3 : ((r < -0.3) ? -0.3 : r);
-        psi = fz_wrap(psi + r * 0.1);
-        ucb = cx * cos(psi) + cy * sin(psi);
-        uw = (double)out.surge_ref_mps - ucb;
-        uw = (uw < 0.0) ? 0.0 : ((uw > 1.54) ? 1.54 : uw);
-        vx = uw * cos(psi) + cx;
-        vy = uw * sin(psi) + cy;
-        x += vx * 0.1;
-        y += vy * 0.1;
-        if ((x0 < -0.7) && (x >= -0.7)) {
-            double f = (-0.7 - x0) / (x - x0);
-            *y_e = y_prev + f * (y - y_prev);
-            *psi_e = psi_prev + f * fz_wrap(psi - psi_prev);
-            crossed = 1;
-        }
-    }
-    return crossed;
-}
+/* ---- closed loop (law_closed_loop: quick kinematic check; the official one is test_closed_loop.c) */
 
 typedef struct {
     double u_dock;
@@ -472,20 +423,20 @@ static const cl_case_t CL[] = {{1.0, 10.0}, {1.0, -10.0}, {0.3, 10.0}, {0.3, -10
 START_TEST(closed_loop_no_current)
 {
     double y_e = 99.0, psi_e = 99.0;
-    ck_assert(closed_loop(CL[_i].u_dock, CL[_i].y0, 0.0, 0.0, &y_e, &psi_e));
+    ck_assert(law_closed_loop(DOCK_METHOD_FUZZY, CL[_i].u_dock, CL[_i].y0, 0.0, 0.0, &y_e, &psi_e));
     ck_assert_msg(fabs(y_e) <= 0.2, "u_dock %g y0 %g: y_e = %f", CL[_i].u_dock, CL[_i].y0, y_e);
     ck_assert_msg(fabs(psi_e) <= 0.05, "psi_e = %f", psi_e);
 }
 END_TEST
 
 /* Currents faster than the docking speed (Level 3: u_dock 0.3, |v_c| up to 0.57): finite and
- * clamped outputs all the way (checked inside closed_loop); the fuzzy law has no current
+ * clamped outputs all the way (checked inside law_closed_loop); the fuzzy law has no current
  * compensation, so no accuracy is claimed here. */
 START_TEST(closed_loop_fast_current_finite)
 {
     double y_e = 0.0, psi_e = 0.0;
-    (void)closed_loop(0.3, 10.0, 0.0, 0.57, &y_e, &psi_e);
-    (void)closed_loop(0.3, 10.0, -0.4, 0.4, &y_e, &psi_e);
+    (void)law_closed_loop(DOCK_METHOD_FUZZY, 0.3, 10.0, 0.0, 0.57, &y_e, &psi_e);
+    (void)law_closed_loop(DOCK_METHOD_FUZZY, 0.3, 10.0, -0.4, 0.4, &y_e, &psi_e);
 }
 END_TEST
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core_test_util.h"
+#include "law_test_util.h"
 #include "libdock/dock_common.h"
 #include "libdock/sliding_path.h"
 
@@ -460,57 +461,7 @@ START_TEST(bad_input_safe_output)
 }
 END_TEST
 
-/* ---- closed loop (quick kinematic check; the official one is test_closed_loop.c) ------------ */
-
-static double sp_wrap(double a)
-{
-    double w = fmod(a + 3.14159265358979323846, 2.0 * 3.14159265358979323846);
-    if (w < 0.0) {
-        w += 2.0 * 3.14159265358979323846;
-    }
-    return w - 3.14159265358979323846;
-}
-
-/* Unicycle with a first-order heading response (tau 1 s, |r| <= 0.3 rad/s), through-water speed
- * u_w = clamp(surge_ref - u_c^B, 0, 1.54) along the body axis, drifted by a uniform current. */
-static int closed_loop(double u_dock, double y0, double cx, double cy, double *y_e, double *psi_e)
-{
-    dock_sliding_path_params_t p;
-    dock_sliding_path_state_t s;
-    double x = -300.0, y = y0, psi = 0.0, r = 0.0, vx = u_dock + cx, vy = cy;
-    int k;
-    int crossed = 0;
-    init_default(&s, &p);
-    for (k = 0; (k < 40000) && !crossed; ++k) {
-        dock_input_t in;
-        dock_output_t out;
-        double x0 = x, y_prev = y, psi_prev = psi, ucb, uw;
-        in.x_m = (float)x; in.y_m = (float)y; in.heading_rad = (float)psi;
-        in.vel_x_mps = (float)vx; in.vel_y_mps = (float)vy; in.yaw_rate_radps = (float)r;
-        in.current_x_mps = (float)cx; in.current_y_mps = (float)cy; in.dock_speed_mps = (float)u_dock;
-        ck_assert_int_eq(dock_sliding_path_step(&s, &p, &in, &out), DOCK_OK);
-        ck_assert(isfinite(out.heading_ref_rad) && isfinite(out.surge_ref_mps));
-        ck_assert(out.surge_ref_mps >= 0.0f && out.surge_ref_mps <= p.surge_max_mps);
-        ck_assert(out.heading_ref_rad >= -3.1415927f && out.heading_ref_rad < 3.1415927f);
-        r = sp_wrap((double)out.heading_ref_rad - psi) / 1.0;
-        r = (r > 0.3) ? 0.3 : ((r < -0.3) ? -0.3 : r);
-        psi = sp_wrap(psi + r * 0.1);
-        ucb = cx * cos(psi) + cy * sin(psi);
-        uw = (double)out.surge_ref_mps - ucb;
-        uw = (uw < 0.0) ? 0.0 : ((uw > 1.54) ? 1.54 : uw);
-        vx = uw * cos(psi) + cx;
-        vy = uw * sin(psi) + cy;
-        x += vx * 0.1;
-        y += vy * 0.1;
-        if ((x0 < -0.7) && (x >= -0.7)) {
-            double f = (-0.7 - x0) / (x - x0);
-            *y_e = y_prev + f * (y - y_prev);
-            *psi_e = psi_prev + f * sp_wrap(psi - psi_prev);
-            crossed = 1;
-        }
-    }
-    return crossed;
-}
+/* ---- closed loop (law_closed_loop: quick kinematic check; the official one is test_closed_loop.c) */
 
 typedef struct {
     double u_dock, y0, cx, cy;
@@ -526,7 +477,7 @@ START_TEST(closed_loop_mouth)
 {
     const cl_case_t *c = &CL[_i];
     double y_e = 99.0, psi_e = 99.0;
-    ck_assert(closed_loop(c->u_dock, c->y0, c->cx, c->cy, &y_e, &psi_e));
+    ck_assert(law_closed_loop(DOCK_METHOD_SLIDING_PATH, c->u_dock, c->y0, c->cx, c->cy, &y_e, &psi_e));
     ck_assert_msg(fabs(y_e) <= 0.2, "u %g y0 %g c (%g, %g): y_e = %f", c->u_dock, c->y0, c->cx, c->cy, y_e);
     ck_assert_msg(fabs(psi_e) <= 0.05, "psi_e = %f (SRG enters parallel to the axis)", psi_e);
 }
@@ -535,8 +486,8 @@ END_TEST
 START_TEST(closed_loop_fast_current_finite)
 {
     double y_e = 0.0, psi_e = 0.0;
-    (void)closed_loop(0.3, 10.0, 0.4, -0.4, &y_e, &psi_e);
-    (void)closed_loop(0.3, -10.0, -0.57, 0.0, &y_e, &psi_e);
+    (void)law_closed_loop(DOCK_METHOD_SLIDING_PATH, 0.3, 10.0, 0.4, -0.4, &y_e, &psi_e);
+    (void)law_closed_loop(DOCK_METHOD_SLIDING_PATH, 0.3, -10.0, -0.57, 0.0, &y_e, &psi_e);
 }
 END_TEST
 
