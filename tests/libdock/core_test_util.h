@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "libdock/dock_common.h"
 #include "libdock/dock_types.h"
 
 /** One float field of dock_input_t, by name and offset (for the bad-input tables). */
@@ -86,6 +87,14 @@ static inline dock_input_t core_extreme_input(int n)
     return in;
 }
 
+/** One row of a table test: what it checks, which change to apply (the suite's own switch) and
+ *  the status expected. */
+typedef struct {
+    const char *what;
+    int field;
+    dock_status_t expect;
+} core_case_t;
+
 /** 1 when every float of the output is finite and the heading is in [-pi, pi). */
 static inline int core_output_ok(const dock_output_t *out)
 {
@@ -117,6 +126,20 @@ static inline void core_check_extreme_output(const dock_output_t *out, float sur
     ck_assert_msg(isfinite(out->heading_ref_rad) && isfinite(out->surge_ref_mps), "case %d", n);
     ck_assert_msg(out->heading_ref_rad >= -3.1415927f && out->heading_ref_rad < 3.1415927f, "case %d", n);
     ck_assert_msg(out->surge_ref_mps >= 0.0f && out->surge_ref_mps <= surge_max_mps, "case %d", n);
+}
+
+/** The output and state after a step rejected (case what) once the law had a valid output: the
+ *  safe output holding held_heading_rad (within tol) and mode, surge DOCK_SAFE_SURGE_MPS, flags
+ *  DOCK_FLAG_INPUT_INVALID only, and the state's bytes as they were before the step. */
+static inline void core_check_held_output(const dock_output_t *out, float held_heading_rad,
+                                          float tol, int32_t mode, const void *before,
+                                          const void *after, size_t state_size, const char *what)
+{
+    ck_assert_float_eq_tol(out->heading_ref_rad, held_heading_rad, tol);
+    ck_assert_float_eq(out->surge_ref_mps, DOCK_SAFE_SURGE_MPS);
+    ck_assert_int_eq(out->mode, mode);
+    ck_assert_uint_eq(out->flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_msg(memcmp(before, after, state_size) == 0, "%s: state changed", what);
 }
 
 typedef union {

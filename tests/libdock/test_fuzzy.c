@@ -36,12 +36,6 @@ static void init_default(dock_fuzzy_state_t *s, dock_fuzzy_params_t *p)
 
 /* ---- parameters ------------------------------------------------------------------------- */
 
-typedef struct {
-    const char *what;
-    int field;   /* which change to apply, see apply_change */
-    dock_status_t expect;
-} param_case_t;
-
 static void apply_change(dock_fuzzy_params_t *p, int field)
 {
     switch (field) {
@@ -67,7 +61,7 @@ static void apply_change(dock_fuzzy_params_t *p, int field)
     }
 }
 
-static const param_case_t PARAMS[] = {
+static const core_case_t PARAMS[] = {
     {"defaults", 0, DOCK_OK},
     {"dt zero", 1, DOCK_E_PARAM_RANGE},
     {"dt NaN", 2, DOCK_E_PARAM_NONFINITE},
@@ -90,7 +84,7 @@ static const param_case_t PARAMS[] = {
 
 START_TEST(validate_table)
 {
-    const param_case_t *c = &PARAMS[_i];
+    const core_case_t *c = &PARAMS[_i];
     dock_fuzzy_params_t p;
     dock_fuzzy_state_t s;
     ck_assert_int_eq(dock_fuzzy_default_params(&p), DOCK_OK);
@@ -363,13 +357,7 @@ START_TEST(surge_saturation)
 }
 END_TEST
 
-typedef struct {
-    const char *what;
-    int field;
-    dock_status_t expect;
-} bad_input_case_t;
-
-static const bad_input_case_t BAD_INPUTS[] = {
+static const core_case_t BAD_INPUTS[] = {
     {"x NaN", 0, DOCK_E_INPUT_NONFINITE},
     {"y Inf", 1, DOCK_E_INPUT_NONFINITE},
     {"heading NaN", 2, DOCK_E_INPUT_NONFINITE},
@@ -382,7 +370,7 @@ static const bad_input_case_t BAD_INPUTS[] = {
 
 START_TEST(bad_input_safe_output)
 {
-    const bad_input_case_t *c = &BAD_INPUTS[_i];
+    const core_case_t *c = &BAD_INPUTS[_i];
     dock_fuzzy_params_t p;
     dock_fuzzy_state_t s;
     dock_fuzzy_state_t before;
@@ -403,11 +391,7 @@ START_TEST(bad_input_safe_output)
     default: p.corridor_m[1] = 1.0f; break;
     }
     ck_assert_msg(dock_fuzzy_step(&s, &p, &in, &out) == c->expect, "%s", c->what);
-    ck_assert_float_eq_tol(out.heading_ref_rad, -16.0f * DEG, 1e-5f); /* held */
-    ck_assert_float_eq(out.surge_ref_mps, DOCK_SAFE_SURGE_MPS);
-    ck_assert_int_eq(out.mode, 41);
-    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-    ck_assert_msg(memcmp(&before, &s, sizeof(s)) == 0, "%s: state changed", c->what);
+    core_check_held_output(&out, -16.0f * DEG, 1e-5f, 41, &before, &s, sizeof(s), c->what); /* held */
 }
 END_TEST
 

@@ -50,12 +50,6 @@ static int steps_until_mode_change(dock_sideslip_state_t *s, const dock_sideslip
 
 /* ---- parameters ------------------------------------------------------------------------- */
 
-typedef struct {
-    const char *what;
-    int field;
-    dock_status_t expect;
-} param_case_t;
-
 static void apply_change(dock_sideslip_params_t *p, int field)
 {
     switch (field) {
@@ -87,7 +81,7 @@ static void apply_change(dock_sideslip_params_t *p, int field)
     }
 }
 
-static const param_case_t PARAMS[] = {
+static const core_case_t PARAMS[] = {
     {"defaults", 0, DOCK_OK},
     {"dt zero", 1, DOCK_E_PARAM_RANGE},
     {"dt Inf", 2, DOCK_E_PARAM_NONFINITE},
@@ -117,7 +111,7 @@ static const param_case_t PARAMS[] = {
 
 START_TEST(validate_table)
 {
-    const param_case_t *c = &PARAMS[_i];
+    const core_case_t *c = &PARAMS[_i];
     dock_sideslip_params_t p;
     dock_sideslip_state_t s;
     ck_assert_int_eq(dock_sideslip_default_params(&p), DOCK_OK);
@@ -466,13 +460,7 @@ END_TEST
 
 /* ---- bad input ---------------------------------------------------------------------------- */
 
-typedef struct {
-    const char *what;
-    int field;
-    dock_status_t expect;
-} bad_case_t;
-
-static const bad_case_t BAD[] = {
+static const core_case_t BAD[] = {
     {"x NaN", 0, DOCK_E_INPUT_NONFINITE},
     {"vel_y Inf", 1, DOCK_E_INPUT_NONFINITE},
     {"u_dock zero", 2, DOCK_E_INPUT_RANGE},
@@ -482,7 +470,7 @@ static const bad_case_t BAD[] = {
 
 START_TEST(bad_input_safe_output)
 {
-    const bad_case_t *c = &BAD[_i];
+    const core_case_t *c = &BAD[_i];
     dock_sideslip_params_t p;
     dock_sideslip_state_t s;
     dock_sideslip_state_t before;
@@ -500,11 +488,7 @@ START_TEST(bad_input_safe_output)
     default: p.kp_rad_per_m = -1.0f; break;
     }
     ck_assert_msg(dock_sideslip_step(&s, &p, &in, &out) == c->expect, "%s", c->what);
-    ck_assert_float_eq_tol(out.heading_ref_rad, -0.3608f, 1e-6f);
-    ck_assert_float_eq(out.surge_ref_mps, DOCK_SAFE_SURGE_MPS);
-    ck_assert_int_eq(out.mode, DOCK_MODE_SS_CROSS_TRACK);
-    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-    ck_assert_msg(memcmp(&before, &s, sizeof(s)) == 0, "%s: state changed", c->what);
+    core_check_held_output(&out, -0.3608f, 1e-6f, DOCK_MODE_SS_CROSS_TRACK, &before, &s, sizeof(s), c->what);
 }
 END_TEST
 

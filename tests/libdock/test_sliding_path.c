@@ -33,12 +33,6 @@ static void init_default(dock_sliding_path_state_t *s, dock_sliding_path_params_
 
 /* ---- parameters ------------------------------------------------------------------------- */
 
-typedef struct {
-    const char *what;
-    int field;
-    dock_status_t expect;
-} param_case_t;
-
 static void apply_change(dock_sliding_path_params_t *p, int field)
 {
     switch (field) {
@@ -64,7 +58,7 @@ static void apply_change(dock_sliding_path_params_t *p, int field)
     }
 }
 
-static const param_case_t PARAMS[] = {
+static const core_case_t PARAMS[] = {
     {"defaults", 0, DOCK_OK},
     {"dt negative", 1, DOCK_E_PARAM_RANGE},
     {"look-ahead zero", 2, DOCK_E_PARAM_RANGE},
@@ -88,7 +82,7 @@ static const param_case_t PARAMS[] = {
 
 START_TEST(validate_table)
 {
-    const param_case_t *c = &PARAMS[_i];
+    const core_case_t *c = &PARAMS[_i];
     dock_sliding_path_params_t p;
     dock_sliding_path_state_t s;
     ck_assert_int_eq(dock_sliding_path_default_params(&p), DOCK_OK);
@@ -419,13 +413,7 @@ END_TEST
 
 /* ---- bad input ---------------------------------------------------------------------------- */
 
-typedef struct {
-    const char *what;
-    int field;
-    dock_status_t expect;
-} bad_case_t;
-
-static const bad_case_t BAD[] = {
+static const core_case_t BAD[] = {
     {"y NaN", 0, DOCK_E_INPUT_NONFINITE},
     {"current Inf", 1, DOCK_E_INPUT_NONFINITE},
     {"u_dock negative", 2, DOCK_E_INPUT_RANGE},
@@ -435,7 +423,7 @@ static const bad_case_t BAD[] = {
 
 START_TEST(bad_input_safe_output)
 {
-    const bad_case_t *c = &BAD[_i];
+    const core_case_t *c = &BAD[_i];
     dock_sliding_path_params_t p;
     dock_sliding_path_state_t s;
     dock_sliding_path_state_t before;
@@ -453,11 +441,7 @@ START_TEST(bad_input_safe_output)
     default: p.srg_enter_half_width_m = 0.7f; break;
     }
     ck_assert_msg(dock_sliding_path_step(&s, &p, &in, &out) == c->expect, "%s", c->what);
-    ck_assert_float_eq_tol(out.heading_ref_rad, -0.807352f, 1e-5f);
-    ck_assert_float_eq(out.surge_ref_mps, DOCK_SAFE_SURGE_MPS);
-    ck_assert_int_eq(out.mode, DOCK_MODE_SP_APPROACH);
-    ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-    ck_assert_msg(memcmp(&before, &s, sizeof(s)) == 0, "%s: state changed", c->what);
+    core_check_held_output(&out, -0.807352f, 1e-5f, DOCK_MODE_SP_APPROACH, &before, &s, sizeof(s), c->what);
 }
 END_TEST
 
