@@ -36,6 +36,6 @@ if(LIBDOCK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(LIBDOCK_BUILD_BENCH AND EXISTS "${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt")
+if(LIBDOCK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

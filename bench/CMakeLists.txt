@@ -35,4 +35,6 @@ else()
     COMMENT "libdock: instructions per step (callgrind) and stack per step (-fstack-usage)")
 endif()
 
-include("${CMAKE_CURRENT_SOURCE_DIR}/sil.cmake" OPTIONAL)
+if(LIBDOCK_BUILD_SIL)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/sil.cmake")
+endif()

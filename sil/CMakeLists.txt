@@ -3,9 +3,9 @@
 set(SIL_PLANT_SOURCES "")
 set(SIL_SENSING_SOURCES "")
 set(SIL_VEHICLE_SOURCES "")
-include("${CMAKE_CURRENT_SOURCE_DIR}/plant_sources.cmake" OPTIONAL)
-include("${CMAKE_CURRENT_SOURCE_DIR}/sensing_sources.cmake" OPTIONAL)
-include("${CMAKE_CURRENT_SOURCE_DIR}/vehicle_sources.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/plant_sources.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/sensing_sources.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/vehicle_sources.cmake")
 
 add_library(sil_core STATIC ${SIL_PLANT_SOURCES} ${SIL_SENSING_SOURCES} ${SIL_VEHICLE_SOURCES})
 target_compile_features(sil_core PUBLIC cxx_std_17)
@@ -13,5 +13,5 @@ target_include_directories(sil_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
 target_link_libraries(sil_core PUBLIC Eigen3::Eigen PkgConfig::ODE dock_lcmtypes_cpp libdock Threads::Threads)
 target_compile_options(sil_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
-include("${CMAKE_CURRENT_SOURCE_DIR}/apps.cmake" OPTIONAL)
-include("${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_SOURCE_DIR}/apps.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake")

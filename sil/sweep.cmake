@@ -8,9 +8,7 @@ target_link_libraries(sil_sweep PUBLIC dock_lcmtypes_cpp Threads::Threads)
 target_compile_definitions(sil_sweep PRIVATE SIL_SWEEP_VERSION="${PROJECT_VERSION}")
 target_compile_options(sil_sweep PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
-# The program needs sil::run_one (S3's src/run.cpp) and libdock's dispatcher (dock_law.c); it is
-# defined once those files exist, so that this fragment stays build-clean while the parts land.
-if(EXISTS "${CMAKE_CURRENT_LIST_DIR}/src/run.cpp" AND EXISTS "${PROJECT_SOURCE_DIR}/libdock/src/dock_law.c")
+# The program: the engine with sil::run_one.
   add_executable(dock-sweep "${CMAKE_CURRENT_LIST_DIR}/apps/dock_sweep.cpp")
   target_link_libraries(dock-sweep PRIVATE sil_sweep sil_core)
   target_compile_options(dock-sweep PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
@@ -18,4 +16,3 @@ if(EXISTS "${CMAKE_CURRENT_LIST_DIR}/src/run.cpp" AND EXISTS "${PROJECT_SOURCE_D
     BUILD_RPATH "${LIBDOCK_LCM_LIBDIR}"
     INSTALL_RPATH "${LIBDOCK_LCM_LIBDIR}")
   install(TARGETS dock-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()

@@ -7,7 +7,7 @@ set_tests_properties(sil.test_sweep PROPERTIES TIMEOUT 300)
 
 # The kill/resume script: SIGKILL a sweep half-way, tear its last event, resume, and compare the
 # result set with an uninterrupted sweep. Against the fake program (always) and the real
-# dock-sweep (once sil::run_one exists and the target is defined by sil/sweep.cmake).
+# dock-sweep.
 add_executable(dock-sweep-fake "${CMAKE_CURRENT_LIST_DIR}/sweep_fake_main.cpp")
 target_link_libraries(dock-sweep-fake PRIVATE sil_sweep)
 target_include_directories(dock-sweep-fake PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
@@ -19,10 +19,8 @@ add_test(NAME sil.sweep_kill_resume_fake
           "${CMAKE_CURRENT_BINARY_DIR}/sweep_kill_resume_fake" "${LIBDOCK_PYTHON}" "${LIBDOCK_LCMTYPES_PYTHON_DIR}"
           --throttle-ms 150)
 set_tests_properties(sil.sweep_kill_resume_fake PROPERTIES LABELS "sil" TIMEOUT 120)
-if(TARGET dock-sweep)
   add_test(NAME sil.sweep_kill_resume
     COMMAND bash "${_sweep_script}" "$<TARGET_FILE:dock-sweep>"
             "${CMAKE_CURRENT_BINARY_DIR}/sweep_kill_resume_real" "${LIBDOCK_PYTHON}" "${LIBDOCK_LCMTYPES_PYTHON_DIR}"
             --throttle-ms 400)
   set_tests_properties(sil.sweep_kill_resume PROPERTIES LABELS "sil" TIMEOUT 600)
-endif()

@@ -3,7 +3,6 @@
 sil_add_check_test(test_control "${CMAKE_CURRENT_LIST_DIR}/test_control.cpp")
 sil_add_check_test(test_run "${CMAKE_CURRENT_LIST_DIR}/test_run.cpp")
 sil_add_check_test(test_guidance "${CMAKE_CURRENT_LIST_DIR}/test_guidance.cpp")
-if(TARGET dock-sim)
   add_executable(test_cli "${CMAKE_CURRENT_LIST_DIR}/test_cli.cpp")
   target_link_libraries(test_cli PRIVATE PkgConfig::CHECK)
   target_compile_features(test_cli PRIVATE cxx_std_17)
@@ -14,4 +13,3 @@ if(TARGET dock-sim)
            COMMAND "${LIBDOCK_PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/read_log.py" $<TARGET_FILE:dock-sim>
                    "${LIBDOCK_LCMTYPES_PYTHON_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(sil.dock_sim_log_python PROPERTIES LABELS "sil" TIMEOUT 120)
-endif()
