@@ -1,4 +1,4 @@
-// The funnel docking station as ODE collision geometry (docs/plant.md, docs/parameters-plant.md).
+// The funnel docking station as ODE collision geometry (docs/plant.md, docs/parameters.md).
 //
 // Station frame = {D}: axis along +x through y = 0, z = 0, station heading 0. The wall is a solid
 // of revolution about the x axis with a closed cross-section (profile), so the trimesh is a
