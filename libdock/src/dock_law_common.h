@@ -129,4 +129,18 @@ static inline dock_status_t dock_law_current_flag(const dock_input_t *input, uin
     return DOCK_OK;
 }
 
+/** v clamped to [-limit, limit] (limit >= 0); a NaN stays NaN. */
+static inline float dock_law_saturate(float v, float limit)
+{
+    float r = v;
+    if (r > limit) {
+        r = limit;
+    } else if (r < -limit) {
+        r = -limit;
+    } else {
+        /* inside */
+    }
+    return r;
+}
+
 #endif /* LIBDOCK_SRC_DOCK_LAW_COMMON_H */

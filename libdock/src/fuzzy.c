@@ -26,19 +26,6 @@ static float ramp_down(float v, float lo, float hi)
     return r;
 }
 
-static float saturate(float v, float limit)
-{
-    float r = v;
-    if (r > limit) {
-        r = limit;
-    } else if (r < -limit) {
-        r = -limit;
-    } else {
-        /* inside */
-    }
-    return r;
-}
-
 /* Folds a bounded angle into [-pi, pi) by whole turns. Used only for rule headings and their
  * differences, whose magnitude is bounded (rule inputs saturated at 50 m, so |psi_k| < 14 rad and
  * at most three turns are removed): the cheap path of dock_angle_wrap, which still wraps the
@@ -240,8 +227,8 @@ dock_status_t dock_fuzzy_step(dock_fuzzy_state_t *state, const dock_fuzzy_params
         const float cr = input->y_m;
         int32_t dominant = 1;
         float w_max = -1.0f;
-        const float ar_sat = saturate(ar, DOCK_FUZZY_RULE_INPUT_LIMIT_M);
-        const float cr_sat = saturate(cr, DOCK_FUZZY_RULE_INPUT_LIMIT_M);
+        const float ar_sat = dock_law_saturate(ar, DOCK_FUZZY_RULE_INPUT_LIMIT_M);
+        const float cr_sat = dock_law_saturate(cr, DOCK_FUZZY_RULE_INPUT_LIMIT_M);
         const dock_fuzzy_rule_t *rules = NULL;
         float ref_heading = 0.0f;
         float heading = 0.0f;

@@ -14,21 +14,6 @@
 
 #define SP_TWO_OVER_PI 0.636619772367581343f
 
-/* ILOS accepts |y| <= DOCK_MAX_ABS_POSITION_M; a larger offset from the path (possible with a
- * valid position near the limit) steers the same (atan saturates), so it is clamped. */
-static float sp_clamp_cross(float y)
-{
-    float r = y;
-    if (r > DOCK_MAX_ABS_POSITION_M) {
-        r = DOCK_MAX_ABS_POSITION_M;
-    } else if (r < -DOCK_MAX_ABS_POSITION_M) {
-        r = -DOCK_MAX_ABS_POSITION_M;
-    } else {
-        /* in range */
-    }
-    return r;
-}
-
 static void sp_ilos_params(const dock_sliding_path_params_t *p, dock_ilos_params_t *ilos)
 {
     ilos->lookahead_m = p->lookahead_m;
@@ -181,8 +166,11 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
                 (void)dock_hysteresis_reset(&s.zone);
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_ILOS;
             } else {
-                st = dock_ilos_step(&s.ilos, &ilos, sp_clamp_cross(y - s.approach_offset_m), 0.0f,
-                                    params->dt_s, &heading, &flags);
+                /* ILOS accepts |y| <= DOCK_MAX_ABS_POSITION_M; a larger offset from the path
+                 * (possible with a valid position near the limit) steers the same (atan
+                 * saturates), so it is clamped. */
+                const float e_a = dock_law_saturate(y - s.approach_offset_m, DOCK_MAX_ABS_POSITION_M);
+                st = dock_ilos_step(&s.ilos, &ilos, e_a, 0.0f, params->dt_s, &heading, &flags);
             }
         }
         if ((st == DOCK_OK) && (mode != (int32_t)DOCK_MODE_SP_APPROACH)) {
@@ -191,18 +179,12 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
             st = dock_hysteresis_update(&s.zone, &band, e_v, &inside, NULL);
             if ((st == DOCK_OK) && (inside != 0u)) {
                 /* SRG, eqs. (26)-(28), (37)-(38). */
-                float sgn = v_c / params->current_sign_ref_mps;
+                /* sign of the current, proportional near zero current */
+                const float sgn = dock_law_saturate(v_c / params->current_sign_ref_mps, 1.0f);
                 float e;
                 float s_c;
                 float u_srg;
                 float psi = 0.0f;
-                if (sgn > 1.0f) {
-                    sgn = 1.0f;
-                } else if (sgn < -1.0f) {
-                    sgn = -1.0f;
-                } else {
-                    /* proportional near zero current */
-                }
                 e = -sgn * e_v;
                 s_c = params->srg_max_ratio * u_dock * SP_TWO_OVER_PI * atanf(params->srg_gain_per_m * e);
                 u_srg = u_dock - u_c - s_c;
@@ -214,8 +196,8 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_SRG;
             } else if (st == DOCK_OK) {
                 const float theta = atanf(s.line_a);
-                st = dock_ilos_step(&s.ilos, &ilos, sp_clamp_cross(e_v * cosf(theta)), theta,
-                                    params->dt_s, &heading, &flags);
+                const float e_s = dock_law_saturate(e_v * cosf(theta), DOCK_MAX_ABS_POSITION_M);
+                st = dock_ilos_step(&s.ilos, &ilos, e_s, theta, params->dt_s, &heading, &flags);
                 mode = (int32_t)DOCK_MODE_SP_SLIDE_ILOS;
             } else {
                 /* error reported below */
