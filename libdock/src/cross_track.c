@@ -103,12 +103,13 @@ dock_status_t dock_cross_track_step(dock_cross_track_state_t *state,
     const uint8_t args_ok =
         ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
     const uint8_t state_ok = xt_state_ok(state);
-    /* The safe output holds the last output only when every argument is given and the state is
-     * trusted. */
-    dock_status_t status = dock_law_step_check(
-        args_ok, state_ok, dock_cross_track_validate(params),
-        DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input, output);
-    if (status == DOCK_OK) {
+    dock_status_t status =
+        dock_law_step_check(args_ok, state_ok, dock_cross_track_validate(params), input);
+    if (status != DOCK_OK) {
+        /* The last output is held only when every argument is given and the state is trusted. */
+        (void)dock_law_reject(DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input,
+                              output, status);
+    } else {
         uint32_t flags = 0u;
         float u = 0.0f;
         float psi_d = 0.0f;

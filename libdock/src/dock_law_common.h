@@ -6,10 +6,11 @@
  *
  * A law's step reads, in this order:
  *   1. dock_law_step_check(): NULL pointers, the law's state check, the law's validate() of its
- *      params, dock_input_check(); on a failure the safe output (dock_common.h) is written;
+ *      params, dock_input_check(); on a failure dock_law_reject() writes the safe output
+ *      (dock_common.h);
  *   2. the law's equations, on a copy of whatever state they change;
  *   3. dock_law_output(): the flags every law sets and the output; the law stores its own state.
- * A failure after step 1 (a helper such as the PID refusing) goes through dock_law_reject().
+ * A failure after step 1 (a helper such as the PID refusing) goes through dock_law_reject() too.
  */
 #ifndef LIBDOCK_SRC_DOCK_LAW_COMMON_H
 #define LIBDOCK_SRC_DOCK_LAW_COMMON_H
@@ -57,21 +58,20 @@ static inline dock_status_t dock_law_reject(dock_law_hold_t hold, const dock_inp
 }
 
 /**
- * The checks a law's step makes before its equations, in the order every law makes them. The
- * first that fails decides the status and the safe output holding hold is written:
- *   1. args_ok == 0 (state, params, input or output NULL): DOCK_E_NULL (nothing written when
- *      output is NULL);
+ * The checks a law's step makes before its equations, in the order every law makes them; the
+ * first that fails decides the status:
+ *   1. args_ok == 0 (state, params, input or output NULL): DOCK_E_NULL;
  *   2. state_ok == 0 (the law's own check of its state: marker, mode, finite fields): DOCK_E_STATE;
  *   3. params_status (the law's validate() of its params, re-checked every step) when not DOCK_OK;
  *   4. dock_input_check(input) when not DOCK_OK.
- * The law chooses hold (DOCK_LAW_HOLD_IF): when its state counts as trusted is its own rule. The
- * hold is passed by value (three fields, in registers) so that no copy of it stays in the law's
- * stack frame during its equations.
+ * On a failure the law writes the safe output with dock_law_reject(), holding what it chooses
+ * (DOCK_LAW_HOLD_IF: when its state counts as trusted is the law's own rule). The hold is built
+ * only then, so that nothing of it stays live in the law's frame during its equations.
  * @return DOCK_OK when the law may run its equations; the first failing status otherwise.
  */
-static inline dock_status_t dock_law_step_check(uint8_t args_ok, uint8_t state_ok, dock_status_t params_status,
-                                  dock_law_hold_t hold, const dock_input_t *input,
-                                  dock_output_t *output)
+static inline dock_status_t dock_law_step_check(uint8_t args_ok, uint8_t state_ok,
+                                                dock_status_t params_status,
+                                                const dock_input_t *input)
 {
     dock_status_t status = DOCK_OK;
     if (args_ok == 0u) {
@@ -82,9 +82,6 @@ static inline dock_status_t dock_law_step_check(uint8_t args_ok, uint8_t state_o
         status = params_status;
     } else {
         status = dock_input_check(input);
-    }
-    if (status != DOCK_OK) {
-        (void)dock_law_reject(hold, input, output, status);
     }
     return status;
 }

@@ -218,10 +218,12 @@ dock_status_t dock_fuzzy_step(dock_fuzzy_state_t *state, const dock_fuzzy_params
         ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
     const uint8_t state_ok =
         ((state != NULL) && (state->init_marker == DOCK_FUZZY_INIT_MARKER)) ? 1u : 0u;
-    /* An initialised state holds its last output, even when another argument is NULL. */
-    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_fuzzy_validate(params),
-                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
-    if (st == DOCK_OK) {
+    dock_status_t st =
+        dock_law_step_check(args_ok, state_ok, dock_fuzzy_validate(params), input);
+    if (st != DOCK_OK) {
+        /* An initialised state holds its last output, even when another argument is NULL. */
+        (void)dock_law_reject(DOCK_LAW_HOLD_IF(state_ok, state), input, output, st);
+    } else {
         float w[DOCK_FUZZY_NUM_SECTIONS];
         const float ar = -input->x_m;
         const float cr = input->y_m;

@@ -81,12 +81,13 @@ dock_status_t dock_pure_pursuit_step(dock_pure_pursuit_state_t *state,
     const uint8_t args_ok =
         ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
     const uint8_t state_ok = pp_state_ok(state);
-    /* The safe output holds the last output only when every argument is given and the state is
-     * trusted. */
-    dock_status_t status = dock_law_step_check(
-        args_ok, state_ok, dock_pure_pursuit_validate(params),
-        DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input, output);
-    if (status == DOCK_OK) {
+    dock_status_t status =
+        dock_law_step_check(args_ok, state_ok, dock_pure_pursuit_validate(params), input);
+    if (status != DOCK_OK) {
+        /* The last output is held only when every argument is given and the state is trusted. */
+        (void)dock_law_reject(DOCK_LAW_HOLD_IF((args_ok != 0u) && (state_ok != 0u), state), input,
+                              output, status);
+    } else {
         float psi_d = 0.0f;
         /* eqs. 1-3: P_p = (x_B + dx, 0); psi_d = atan2(0 - y_B, dx) in (-pi/2, pi/2). */
         (void)dock_angle_wrap(atan2f(-input->y_m, params->lookahead_m), &psi_d);

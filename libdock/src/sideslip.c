@@ -202,10 +202,12 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
         ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
     const uint8_t state_ok =
         ((state != NULL) && (state->init_marker == DOCK_SIDESLIP_INIT_MARKER)) ? 1u : 0u;
-    /* An initialised state holds its last output, even when another argument is NULL. */
-    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_sideslip_validate(params),
-                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
-    if (st == DOCK_OK) {
+    dock_status_t st =
+        dock_law_step_check(args_ok, state_ok, dock_sideslip_validate(params), input);
+    if (st != DOCK_OK) {
+        /* An initialised state holds its last output, even when another argument is NULL. */
+        (void)dock_law_reject(DOCK_LAW_HOLD_IF(state_ok, state), input, output, st);
+    } else {
         dock_sideslip_state_t s = *state; /* work on a copy: the state changes only on success */
         dock_pid_params_t pid;
         const float x = input->x_m;

@@ -125,10 +125,12 @@ dock_status_t dock_sliding_path_step(dock_sliding_path_state_t *state,
         ((state != NULL) && (params != NULL) && (input != NULL) && (output != NULL)) ? 1u : 0u;
     const uint8_t state_ok =
         ((state != NULL) && (state->init_marker == DOCK_SLIDING_PATH_INIT_MARKER)) ? 1u : 0u;
-    /* An initialised state holds its last output, even when another argument is NULL. */
-    dock_status_t st = dock_law_step_check(args_ok, state_ok, dock_sliding_path_validate(params),
-                                           DOCK_LAW_HOLD_IF(state_ok, state), input, output);
-    if (st == DOCK_OK) {
+    dock_status_t st =
+        dock_law_step_check(args_ok, state_ok, dock_sliding_path_validate(params), input);
+    if (st != DOCK_OK) {
+        /* An initialised state holds its last output, even when another argument is NULL. */
+        (void)dock_law_reject(DOCK_LAW_HOLD_IF(state_ok, state), input, output, st);
+    } else {
         dock_sliding_path_state_t s = *state; /* the state changes only on success */
         dock_ilos_params_t ilos;
         dock_hysteresis_params_t band;
