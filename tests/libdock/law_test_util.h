@@ -11,6 +11,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core_test_util.h"
 #include "kinematic_vehicle.h"
 #include "libdock/dock_law.h"
 
@@ -87,6 +88,28 @@ static inline int law_closed_loop(dock_method_t method, double u_dock, double y0
         }
     }
     return crossed;
+}
+
+/**
+ * The extreme-input sequence (core_test_util.h: core_extreme_input, all CORE_N_EXTREME_INPUTS
+ * cases) stepped in order through one state of the law with its defaults, so that the phases
+ * change in between: every step DOCK_OK, the output finite, the heading in [-pi, pi) and
+ * 0 <= surge <= the law's surge_max_mps.
+ */
+static inline void law_check_extreme_inputs(dock_method_t method)
+{
+    dock_law_params_t p;
+    dock_law_state_t s;
+    float surge_max;
+    int n;
+    law_init_default(method, &s, &p);
+    surge_max = law_surge_max(&p);
+    for (n = 0; n < CORE_N_EXTREME_INPUTS; ++n) {
+        const dock_input_t in = core_extreme_input(n);
+        dock_output_t out;
+        ck_assert_int_eq(dock_law_step(&s, &p, &in, &out), DOCK_OK);
+        core_check_extreme_output(&out, surge_max, n);
+    }
 }
 
 #endif /* LIBDOCK_TESTS_LAW_TEST_UTIL_H */

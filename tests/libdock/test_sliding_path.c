@@ -477,20 +477,11 @@ END_TEST
 
 /* ---- extreme but valid inputs: always DOCK_OK, finite and bounded outputs ----------------- */
 
-/* Every combination of extreme values (core_extreme_input), stepped in sequence through one state
- * so that the phases change in between. */
+/* Every combination of extreme values, stepped in sequence through one state so that the phases
+ * change in between (law_test_util.h). */
 START_TEST(extreme_inputs_finite)
 {
-    dock_sliding_path_params_t p;
-    dock_sliding_path_state_t s;
-    int n;
-    init_default(&s, &p);
-    for (n = 0; n < CORE_N_EXTREME_INPUTS; ++n) {
-        const dock_input_t in = core_extreme_input(n);
-        dock_output_t out;
-        ck_assert_int_eq(dock_sliding_path_step(&s, &p, &in, &out), DOCK_OK);
-        core_check_extreme_output(&out, p.surge_max_mps, n);
-    }
+    law_check_extreme_inputs(DOCK_METHOD_SLIDING_PATH);
 }
 END_TEST
 
