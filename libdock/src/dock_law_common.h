@@ -11,6 +11,7 @@
  *   2. the law's equations, on a copy of whatever state they change;
  *   3. dock_law_output(): the flags every law sets and the output; the law stores its own state.
  * A failure after step 1 (a helper such as the PID refusing) goes through dock_law_reject() too.
+ * Last, dock_law_saturate(): the symmetric clamp the fuzzy law, its tables and sliding path use.
  */
 #ifndef LIBDOCK_SRC_DOCK_LAW_COMMON_H
 #define LIBDOCK_SRC_DOCK_LAW_COMMON_H
@@ -48,7 +49,7 @@ typedef struct {
  * @return why (the caller's error status)
  */
 static inline dock_status_t dock_law_reject(dock_law_hold_t hold, const dock_input_t *input,
-                              dock_output_t *output, dock_status_t why)
+                                            dock_output_t *output, dock_status_t why)
 {
     if (output != NULL) {
         (void)dock_safe_output(hold.last_heading_ref_rad, hold.has_output, input, hold.mode,
@@ -92,9 +93,10 @@ static inline dock_status_t dock_law_step_check(uint8_t args_ok, uint8_t state_o
  * writes heading, surge, mode and the flags to *output. The law stores its own state.
  * @return DOCK_OK (the caller has checked input and output)
  */
-static inline dock_status_t dock_law_output(int32_t prev_mode, int32_t mode, float heading_ref_rad,
-                              float surge_ref_mps, uint32_t flags, const dock_input_t *input,
-                              dock_output_t *output)
+static inline dock_status_t dock_law_output(int32_t prev_mode, int32_t mode,
+                                            float heading_ref_rad, float surge_ref_mps,
+                                            uint32_t flags, const dock_input_t *input,
+                                            dock_output_t *output)
 {
     uint32_t all = flags;
     if (mode != prev_mode) {
