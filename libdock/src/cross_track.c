@@ -116,9 +116,13 @@ dock_status_t dock_cross_track_step(dock_cross_track_state_t *state,
         dock_pid_params_t pid;
         dock_pid_state_t pid_next = state->pid;
         xt_pid_params(params, &pid);
-        /* eq. 8: e = y_B. |y_B| <= DOCK_MAX_ABS_POSITION_M < DOCK_PID_MAX_ABS_ERROR and dt_s
-         * was validated, so the PID step cannot fail here; its status is still honoured. */
-        status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
+        /* eq. 8: e = y_B, and de/dt = v_y over ground exactly (the path is the x axis), so the D
+         * term takes the measured v_y instead of differencing the position estimate.
+         * |y_B| <= DOCK_MAX_ABS_POSITION_M < DOCK_PID_MAX_ABS_ERROR, |v_y| <= DOCK_MAX_ABS_SPEED_MPS
+         * < DOCK_PID_MAX_ABS_ERROR_RATE and dt_s was validated, so the PID step cannot fail here;
+         * its status is still honoured. */
+        status = dock_pid_step_rate(&pid_next, &pid, input->y_m, input->vel_y_mps, params->dt_s,
+                                    &u, &flags);
         if (status != DOCK_OK) {
             (void)dock_law_reject(DOCK_LAW_HOLD_OF(state), input, output, status);
         } else {

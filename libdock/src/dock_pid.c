@@ -52,69 +52,104 @@ dock_status_t dock_pid_reset(dock_pid_state_t *state)
     return status;
 }
 
-dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
-                            float dt_s, float *output, uint32_t *flags)
+/* The input checks shared by both steps, in one order: NULL, then non-finite (error, error_rate,
+ * dt_s), then range. error_rate is 0 for dock_pid_step. On a failure *output is 0 (when given). */
+static dock_status_t pid_check(const dock_pid_state_t *state, const dock_pid_params_t *params,
+                               float error, float error_rate, float dt_s, float *output)
 {
     dock_status_t status = DOCK_OK;
     if (output == NULL) {
         status = DOCK_E_NULL;
     } else if ((state == NULL) || (params == NULL)) {
-        *output = 0.0f;
         status = DOCK_E_NULL;
-    } else if (!isfinite(error) || !isfinite(dt_s)) {
-        *output = 0.0f;
+    } else if (!isfinite(error) || !isfinite(error_rate) || !isfinite(dt_s)) {
         status = DOCK_E_INPUT_NONFINITE;
-    } else if ((fabsf(error) > DOCK_PID_MAX_ABS_ERROR) || (dt_s <= 0.0f) || (dt_s > DOCK_MAX_DT_S)) {
-        *output = 0.0f;
+    } else if ((fabsf(error) > DOCK_PID_MAX_ABS_ERROR) ||
+               (fabsf(error_rate) > DOCK_PID_MAX_ABS_ERROR_RATE) || (dt_s <= 0.0f) ||
+               (dt_s > DOCK_MAX_DT_S)) {
         status = DOCK_E_INPUT_RANGE;
     } else {
-        uint32_t f = 0u;
-        const float lim = params->output_limit;
-        float p_term = pid_clamp(params->kp * error, DOCK_PID_TERM_LIMIT);
-        float d_term = 0.0f;
-        float i_new = state->integral + (error * dt_s);
-        float i_term;
-        float u;
+        status = DOCK_OK;
+    }
+    if ((status != DOCK_OK) && (output != NULL)) {
+        *output = 0.0f;
+    }
+    return status;
+}
 
+/* The rest of a step once the inputs are checked: P, I with anti-windup, the given D term, the
+ * saturation, the state update (I, the error as the previous error) and the flags. */
+static void pid_update(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
+                       float d_term, float dt_s, float *output, uint32_t *flags)
+{
+    uint32_t f = 0u;
+    const float lim = params->output_limit;
+    const float p_term = pid_clamp(params->kp * error, DOCK_PID_TERM_LIMIT);
+    float i_new = state->integral + (error * dt_s);
+    float i_term;
+    float u;
+
+    if (params->ki > 0.0f) {
+        /* |ki * I| <= integral_limit  <=>  |I| <= integral_limit / ki */
+        const float i_lim = params->integral_limit / params->ki;
+        if (fabsf(i_new) > i_lim) {
+            i_new = pid_clamp(i_new, i_lim);
+            f |= DOCK_FLAG_INTEGRATOR_LIMITED;
+        }
+        i_term = pid_clamp(params->ki * i_new, params->integral_limit);
+    } else {
+        i_new = 0.0f; /* no integral action: keep I at 0 so it can never grow unbounded */
+        i_term = 0.0f;
+    }
+    u = p_term + i_term + d_term;
+    /* Conditional integration: while the output saturates and the error pushes further
+     * into the saturation, the integrator keeps its old value. */
+    if ((params->ki > 0.0f) && (fabsf(u) > lim) && (((u > 0.0f) && (error > 0.0f)) ||
+                                                    ((u < 0.0f) && (error < 0.0f)))) {
+        if (fabsf(i_new) > fabsf(state->integral)) {
+            i_new = state->integral;
+            i_term = pid_clamp(params->ki * i_new, params->integral_limit);
+            u = p_term + i_term + d_term;
+            f |= DOCK_FLAG_INTEGRATOR_LIMITED;
+        }
+    }
+    if (fabsf(u) > lim) {
+        u = pid_clamp(u, lim);
+        f |= DOCK_FLAG_OUTPUT_SATURATED;
+    }
+    state->integral = i_new;
+    state->prev_error = error;
+    state->has_prev = 1u;
+    *output = u;
+    if (flags != NULL) {
+        *flags |= f;
+    }
+}
+
+dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
+                            float dt_s, float *output, uint32_t *flags)
+{
+    const dock_status_t status = pid_check(state, params, error, 0.0f, dt_s, output);
+    if (status == DOCK_OK) {
+        float d_term = 0.0f;
         if ((state->has_prev != 0u) && (params->kd > 0.0f)) {
             d_term = pid_clamp(params->kd * ((error - state->prev_error) / dt_s),
                                DOCK_PID_TERM_LIMIT);
         }
-        if (params->ki > 0.0f) {
-            /* |ki * I| <= integral_limit  <=>  |I| <= integral_limit / ki */
-            const float i_lim = params->integral_limit / params->ki;
-            if (fabsf(i_new) > i_lim) {
-                i_new = pid_clamp(i_new, i_lim);
-                f |= DOCK_FLAG_INTEGRATOR_LIMITED;
-            }
-            i_term = pid_clamp(params->ki * i_new, params->integral_limit);
-        } else {
-            i_new = 0.0f; /* no integral action: keep I at 0 so it can never grow unbounded */
-            i_term = 0.0f;
-        }
-        u = p_term + i_term + d_term;
-        /* Conditional integration: while the output saturates and the error pushes further
-         * into the saturation, the integrator keeps its old value. */
-        if ((params->ki > 0.0f) && (fabsf(u) > lim) && (((u > 0.0f) && (error > 0.0f)) ||
-                                                        ((u < 0.0f) && (error < 0.0f)))) {
-            if (fabsf(i_new) > fabsf(state->integral)) {
-                i_new = state->integral;
-                i_term = pid_clamp(params->ki * i_new, params->integral_limit);
-                u = p_term + i_term + d_term;
-                f |= DOCK_FLAG_INTEGRATOR_LIMITED;
-            }
-        }
-        if (fabsf(u) > lim) {
-            u = pid_clamp(u, lim);
-            f |= DOCK_FLAG_OUTPUT_SATURATED;
-        }
-        state->integral = i_new;
-        state->prev_error = error;
-        state->has_prev = 1u;
-        *output = u;
-        if (flags != NULL) {
-            *flags |= f;
-        }
+        pid_update(state, params, error, d_term, dt_s, output, flags);
+    }
+    return status;
+}
+
+dock_status_t dock_pid_step_rate(dock_pid_state_t *state, const dock_pid_params_t *params,
+                                 float error, float error_rate, float dt_s, float *output,
+                                 uint32_t *flags)
+{
+    const dock_status_t status = pid_check(state, params, error, error_rate, dt_s, output);
+    if (status == DOCK_OK) {
+        /* D = kd * de/dt as measured: the error history plays no part. */
+        const float d_term = pid_clamp(params->kd * error_rate, DOCK_PID_TERM_LIMIT);
+        pid_update(state, params, error, d_term, dt_s, output, flags);
     }
     return status;
 }

@@ -237,7 +237,9 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
         }
 
         if (mode == (int32_t)DOCK_MODE_SS_CROSS_TRACK) {
-            st = dock_pid_step(&s.pid, &pid, y, params->dt_s, &u_pid, &flags);
+            /* e = y_B, de/dt = v_y over ground (path along the x axis): no position differencing */
+            st = dock_pid_step_rate(&s.pid, &pid, y, input->vel_y_mps, params->dt_s, &u_pid,
+                                    &flags);
             heading = -u_pid;
             computed = 1;
             if (st == DOCK_OK) {
@@ -274,9 +276,8 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
                 /* Change point 2 (or abort): this step already follows the offset path. */
                 mode = (int32_t)DOCK_MODE_SS_PARALLEL;
             } else {
-                /* Zero error keeps the integral (the crab angle) and makes the next error
-                 * difference start from 0 at change point 2, where e = y - y_off is about 0. */
-                st = dock_pid_step(&s.pid, &pid, 0.0f, params->dt_s, &u_pid, NULL);
+                /* The PID is not stepped: its integral (the crab angle) is kept for the parallel
+                 * phase, and its D term there reads v_y, so nothing has to be primed here. */
                 heading = s.beta_hold_rad;
                 computed = 1;
                 surge = params->slide_surge_gain * u_dock;
@@ -287,7 +288,9 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
         if (computed != 0) {
             /* CROSS_TRACK or SLIDE_OUT output computed above (its phase may end at this step) */
         } else if (mode == (int32_t)DOCK_MODE_SS_PARALLEL) {
-            st = dock_pid_step(&s.pid, &pid, y - s.offset_y_m, params->dt_s, &u_pid, &flags);
+            /* e = y_B - y_off of a path parallel to the x axis: de/dt = v_y as well */
+            st = dock_pid_step_rate(&s.pid, &pid, y - s.offset_y_m, input->vel_y_mps,
+                                    params->dt_s, &u_pid, &flags);
             heading = -u_pid;
         } else {
             heading = ss_final_heading(params, &s, x, y);

@@ -150,8 +150,10 @@ dock_status_t dock_touchdown_step(dock_touchdown_state_t *state,
             float u = 0.0f;
             dock_pid_params_t pid;
             td_pid_params(params, &pid);
-            /* Cannot fail: |y_B| and dt_s are within the PID's ranges (checked above). */
-            status = dock_pid_step(&pid_next, &pid, input->y_m, params->dt_s, &u, &flags);
+            /* e = y_B, de/dt = v_y over ground (path along the x axis). Cannot fail: |y_B|, |v_y|
+             * and dt_s are within the PID's ranges (checked above). */
+            status = dock_pid_step_rate(&pid_next, &pid, input->y_m, input->vel_y_mps,
+                                        params->dt_s, &u, &flags);
             (void)dock_angle_wrap(-u, &beta); /* cross-track sign: e > 0 -> beta < 0 */
             /* eqs. 11-12: d_f = k |beta pi u_dock / (2 r_max)| */
             d_f = params->margin_k *

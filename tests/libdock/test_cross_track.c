@@ -169,12 +169,17 @@ END_TEST
 
 START_TEST(three_steps_by_hand)
 {
-    /* Step 1, y = 1: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 = 0.0004; D = 0 (first)
+    /* D = kd * v_y (measured), never a difference of y. core_input(psi = 0, no current) gives
+     * v_y = 0 unless set.
+     * Step 1, y = 1, v_y = 0: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 = 0.0004; D = 0
      *   u = 0.1804 -> psi_d = -0.1804 (e > 0 turns back: psi_d < 0).
-     * Step 2, y = 1.5: P = 0.27; D = 0.2*(1.5 - 1)/0.1 = 1.0; I would be 0.25 (0.001):
-     *   u = 1.271 > 60 deg with e > 0: conditional integration keeps I = 0.1,
-     *   u = 0.27 + 0.0004 + 1.0 = 1.2704 -> clamped to 1.0471976 -> psi_d = -1.0471976.
-     * Step 3, y = 1.5: P = 0.27, D = 0, I = 0.1 + 0.15 = 0.25 -> 0.001: u = 0.271. */
+     * Step 2, y = 1.5 (a jump of the estimate), v_y = 0: P = 0.27; I = 0.1 + 0.15 = 0.25 ->
+     *   0.001; D = 0.2*0 = 0: u = 0.271 -> psi_d = -0.271. (The differencing PID added
+     *   0.2*(1.5 - 1)/0.1 = 1.0 rad here and saturated at -60 deg.)
+     * Step 3, y = 1.5, v_y = 5 m/s: P = 0.27; D = 0.2*5 = 1.0; I would be 0.4 (0.0016):
+     *   u = 1.2716 > 60 deg with e > 0: conditional integration keeps I = 0.25,
+     *   u = 0.27 + 0.001 + 1.0 = 1.271 -> clamped to 1.0471976 -> psi_d = -1.0471976.
+     * Step 4, y = 1.5, v_y = 0: P = 0.27, D = 0, I = 0.25 + 0.15 = 0.4 -> 0.0016: u = 0.2716. */
     dock_cross_track_state_t s;
     dock_output_t out;
     dock_input_t in = core_input(-200.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
@@ -187,12 +192,49 @@ START_TEST(three_steps_by_hand)
     ck_assert_float_eq(out.surge_ref_mps, 1.0f);
     in.y_m = 1.5f;
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
-    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
-    ck_assert_float_eq_tol(s.pid.integral, 0.1f, 1e-7f);
-    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.271f, 1e-6f);
     ck_assert_uint_eq(out.flags, 0u);
+    in.vel_y_mps = 5.0f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
+    ck_assert_float_eq_tol(s.pid.integral, 0.25f, 1e-7f);
+    in.vel_y_mps = 0.0f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.2716f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+}
+END_TEST
+
+/* A USBL-corrected estimate jumps in y while the measured v_y stays: psi_d moves by
+ * -(kp dy + ki (y + dy) dt) only. Defaults kp = 0.18, ki = 0.004, kd = 0.2, dt = 0.1.
+ * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.2*0.1 = 0.02:
+ *   u = 0.07412 -> psi_d = -0.07412.
+ * Step 2, y = 1.1 (dy = +0.8), v_y = 0.1: P = 0.198, I = 0.03 + 0.11 = 0.14 -> 0.00056, D = 0.02:
+ *   u = 0.21856 -> psi_d = -0.21856; the change -0.14444 = -(0.18*0.8 + 0.004*0.11). A
+ *   differenced D would have added 0.2*0.8/0.1 = 1.6 rad (saturated at -60 deg).
+ * Step 3, y = 1.1, v_y = -0.4 (only the rate changes): P = 0.198, I = 0.25 -> 0.001,
+ *   D = 0.2*(-0.4) = -0.08: u = 0.119 -> psi_d = -0.119. */
+START_TEST(position_jump_no_derivative_spike)
+{
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-150.0f, 0.3f, 0.0f, 0.0f, 0.0f, 1.0f);
+    float before;
+    (void)law();
+    in.vel_y_mps = 0.1f;
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.07412f, 1e-6f);
+    before = out.heading_ref_rad;
+    in.y_m = 1.1f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.21856f, 1e-6f);
+    ck_assert_float_eq_tol(out.heading_ref_rad - before, -0.14444f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+    in.vel_y_mps = -0.4f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.119f, 1e-6f);
 }
 END_TEST
 
@@ -214,10 +256,10 @@ END_TEST
 
 START_TEST(no_windup_while_saturated)
 {
-    /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5:
-     * step A: P = 0.09, D = 0.2*(0.5 - 100)/0.1 = -199 -> saturated the other way; e > 0 and
-     *   u < 0 so it integrates: I = 0.05; psi_d = +1.0471976.
-     * step B: P = 0.09, I = 0.1 -> 0.0004, D = 0: u = 0.0904 -> psi_d = -0.0904.
+    /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5
+     * (v_y = 0 throughout, so D = 0):
+     * step A: P = 0.09, I = 0.05 -> 0.0002: u = 0.0902 -> psi_d = -0.0902.
+     * step B: P = 0.09, I = 0.1 -> 0.0004: u = 0.0904 -> psi_d = -0.0904.
      * (A wound-up integrator, 100 * 10 = 1000 m s -> 4 rad, clamped to 1 rad, would give -60 deg.) */
     dock_cross_track_state_t s;
     dock_output_t out;
@@ -233,7 +275,8 @@ START_TEST(no_windup_while_saturated)
     ck_assert_float_eq(s.pid.integral, 0.0f);
     in.y_m = 0.5f;
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_float_eq_tol(out.heading_ref_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.0902f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
     ck_assert_float_eq_tol(s.pid.integral, 0.05f, 1e-6f);
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.0904f, 1e-6f);
@@ -317,7 +360,7 @@ START_TEST(bad_field)
     const core_law_t l = law();
     dock_input_t seq[5];
     sequence(seq);
-    core_check_bad_field(&l, seq, 5, 1, _i); /* before the derivative has a previous error */
+    core_check_bad_field(&l, seq, 5, 1, _i); /* before the PID has a previous error */
     core_check_bad_field(&l, seq, 5, 3, _i);
 }
 END_TEST
@@ -362,6 +405,7 @@ static Suite *cross_track_suite(void)
 
     tc = tcase_create("heading_eq_8");
     tcase_add_test(tc, three_steps_by_hand);
+    tcase_add_test(tc, position_jump_no_derivative_spike);
     tcase_add_test(tc, sign_convention);
     suite_add_tcase(s, tc);
 

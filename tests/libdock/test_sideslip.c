@@ -162,14 +162,14 @@ START_TEST(cross_track_values)
     dock_input_t in = mk(-200.0f, 2.0f);
     dock_output_t out;
     init_default(&s, &p);
-    /* e = 2: P = 0.18*2 = 0.36; I = 2*0.1 = 0.2, ki*I = 0.004*0.2 = 0.0008; D = 0 (first step);
+    /* e = 2: P = 0.18*2 = 0.36; I = 2*0.1 = 0.2, ki*I = 0.004*0.2 = 0.0008; D = kd v_y = 0;
      * psi_d = -(0.36 + 0.0008) = -0.3608 */
     ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.3608f, 1e-6f);
     ck_assert_float_eq(out.surge_ref_mps, 1.0f);
     ck_assert_int_eq(out.mode, DOCK_MODE_SS_CROSS_TRACK);
     ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
-    /* same e: I = 0.4 -> 0.0016, D = 0.3*(2-2)/0.1 = 0: psi_d = -0.3616, no mode change */
+    /* same e, v_y = 0: I = 0.4 -> 0.0016, D = 0.3*0 = 0: psi_d = -0.3616, no mode change */
     ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.3616f, 1e-6f);
     ck_assert_uint_eq(out.flags, 0u);
@@ -186,7 +186,7 @@ typedef struct {
 
 /* On the line with the crab steady: the timer runs from step 2 (step 1 has no previous beta) and
  * reaches 10 s after 100 increments of 0.1 s: the change at step 101 (one later with float
- * rounding, one more when the derivative term starts at step 2 and resets the timer). */
+ * rounding; the D term is kd * v_y, constant here, so it never resets the timer). */
 static const settle_case_t SETTLE[] = {
     {"on the line, steady", 0.0f, 0.0f, 0.0f, 1},
     {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1},
@@ -338,9 +338,13 @@ START_TEST(change_point_2)
 }
 END_TEST
 
-/* At change point 2 the PID continues from zero error (slide-out steps): no derivative kick.
- * e = -4.81 - (-4.8) = -0.01: P = 0.18*(-0.01) = -0.0018; I = -0.01*0.1 = -0.001, ki*I = -4e-6;
- * D = 0.3*(-0.01 - 0)/0.1 = -0.03; u = -0.031804; psi_d = +0.031804. */
+/* At change point 2 the PID continues with its integral (0 here: the cross-track steps were on the
+ * line) and its D term reads the measured v_y: no kick from e jumping from y_B to y_B - y_off.
+ * Sliding out at v_y = -0.1 m/s: e = -4.81 - (-4.8) = -0.01: P = 0.18*(-0.01) = -0.0018;
+ * I = -0.01*0.1 = -0.001, ki*I = -4e-6; D = 0.3*(-0.1) = -0.03; u = -0.031804; psi_d = +0.031804.
+ * Then the estimate jumps by dy = +0.5 (y = -4.31, e = 0.49) with v_y unchanged: P = 0.0882,
+ * I = -0.001 + 0.049 = 0.048 -> 0.000192, D = -0.03: u = 0.058392, psi_d = -0.058392; the change
+ * -0.090196 = -(0.18*0.5 + 0.004*0.049). */
 START_TEST(parallel_after_change_point_2)
 {
     dock_sideslip_params_t p;
@@ -348,10 +352,79 @@ START_TEST(parallel_after_change_point_2)
     dock_input_t in = mk(-240.0f, -4.81f);
     dock_output_t out;
     to_slide_out(&s, &p);
+    ck_assert_float_eq(s.pid.integral, 0.0f);
     in.current_y_mps = 0.3f;
+    in.vel_y_mps = -0.1f;
     ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
     ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
     ck_assert_float_eq_tol(out.heading_ref_rad, 0.031804f, 1e-5f);
+    in.y_m = -4.31f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.058392f, 1e-5f);
+}
+END_TEST
+
+/* The slide-out does not step the PID: its integral (the crab angle) reaches the parallel phase
+ * unchanged, whatever y does meanwhile. A crab built in the cross-track phase: 50 steps at
+ * y = 0.4, v_y = 0: I = 50*0.04 = 2.0 m s (ki*I = 0.008 rad, below 0.9; no saturation:
+ * u <= 0.072 + 0.008). */
+START_TEST(slide_out_keeps_integral)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-250.0f, 0.4f);
+    dock_output_t out;
+    int k;
+    float i_before;
+    init_default(&s, &p);
+    for (k = 0; k < 50; ++k) {
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    }
+    ck_assert_int_eq(s.mode, DOCK_MODE_SS_CROSS_TRACK);
+    ck_assert_float_eq_tol(s.pid.integral, 2.0f, 1e-4f);
+    /* force the slide-out as change point 1 would leave it (y_off = -4.8) */
+    s.mode = (int32_t)DOCK_MODE_SS_SLIDE_OUT;
+    s.offset_y_m = -4.8f;
+    s.beta_hold_rad = 0.1f;
+    s.settle_timer_s = 0.0f;
+    i_before = s.pid.integral;
+    for (k = 0; k < 20; ++k) {
+        in = mk(-240.0f, -0.2f * (float)k);
+        in.vel_y_mps = -2.0f;
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert_int_eq(out.mode, DOCK_MODE_SS_SLIDE_OUT);
+        ck_assert_float_eq_tol(out.heading_ref_rad, 0.1f, 1e-7f);
+    }
+    ck_assert(s.pid.integral == i_before);
+}
+END_TEST
+
+/* Cross-track phase: a jump of the y estimate with v_y unchanged moves psi_d by
+ * -(kp dy + ki (y + dy) dt) only (kp = 0.18, ki = 0.004, kd = 0.3, dt = 0.1).
+ * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.3*0.1 = 0.03:
+ *   u = 0.08412 -> psi_d = -0.08412.
+ * Step 2, y = 1.1 (dy = 0.8), v_y = 0.1: P = 0.198, I = 0.14 -> 0.00056, D = 0.03:
+ *   u = 0.22856 -> psi_d = -0.22856 (change -0.14444; differenced: +0.3*8 = 2.4 rad more).
+ * Step 3, y = 1.1, v_y = -0.4: P = 0.198, I = 0.25 -> 0.001, D = -0.12: u = 0.079. */
+START_TEST(cross_track_position_jump)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-200.0f, 0.3f);
+    dock_output_t out;
+    init_default(&s, &p);
+    in.vel_y_mps = 0.1f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.08412f, 1e-6f);
+    in.y_m = 1.1f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.22856f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+    in.vel_y_mps = -0.4f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.079f, 1e-6f);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_CROSS_TRACK);
 }
 END_TEST
 
@@ -546,6 +619,7 @@ static Suite *sideslip_suite(void)
     suite_add_tcase(s, tc);
     tc = tcase_create("cross_track");
     tcase_add_test(tc, cross_track_values);
+    tcase_add_test(tc, cross_track_position_jump);
     tcase_add_loop_test(tc, change_point_1, 0, (int)(sizeof(SETTLE) / sizeof(SETTLE[0])));
     tcase_add_loop_test(tc, offset_plan, 0, (int)(sizeof(OFFSETS) / sizeof(OFFSETS[0])));
     suite_add_tcase(s, tc);
@@ -553,6 +627,7 @@ static Suite *sideslip_suite(void)
     tcase_add_test(tc, slide_out_holds_beta_and_speeds_up);
     tcase_add_loop_test(tc, change_point_2, 0, (int)(sizeof(CP2) / sizeof(CP2[0])));
     tcase_add_test(tc, parallel_after_change_point_2);
+    tcase_add_test(tc, slide_out_keeps_integral);
     tcase_add_test(tc, slide_out_timeout);
     suite_add_tcase(s, tc);
     tc = tcase_create("final");

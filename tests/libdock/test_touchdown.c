@@ -351,6 +351,38 @@ START_TEST(pid_anti_windup_in_cross_track)
 }
 END_TEST
 
+/* In the cross-track phase the D term is kd * v_y (measured), so a jump of the y estimate with v_y
+ * unchanged moves beta by -(kp dy + ki (y + dy) dt) only. Defaults kp = 0.18, ki = 0.004,
+ * kd = 0.2, dt = 0.1, far from the station (x = -150: d = 150 >> d_f).
+ * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.02: beta = -0.07412.
+ * Step 2, y = 1.1 (dy = 0.8), v_y = 0.1: P = 0.198, I = 0.14 -> 0.00056, D = 0.02:
+ *   beta = -0.21856 (change -0.14444 = -(0.18*0.8 + 0.004*0.11); a differenced D would have added
+ *   0.2*0.8/0.1 = 1.6 rad and saturated at -60 deg). d_f = 1.5*0.21856*pi*1/(2*0.3) = 1.716573 m.
+ * Step 3, y = 1.1, v_y = -0.4: P = 0.198, I = 0.25 -> 0.001, D = -0.08: beta = -0.119. */
+START_TEST(position_jump_no_derivative_spike)
+{
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-150.0f, 0.3f, 0.0f, 0.0f, 0.0f, 1.0f);
+    (void)law();
+    in.vel_y_mps = 0.1f;
+    ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.07412f, 1e-6f);
+    in.y_m = 1.1f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.21856f, 1e-6f);
+    ck_assert_float_eq_tol(s.beta_rad, -0.21856f, 1e-6f);
+    ck_assert_float_eq_tol(s.d_f_m, 1.716573f, 1e-5f);
+    ck_assert_uint_eq(out.flags, 0u);
+    in.vel_y_mps = -0.4f;
+    ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.119f, 1e-6f);
+    ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+}
+END_TEST
+
 /* ---- safe output ----------------------------------------------------------------------------- */
 
 /* Crosses the switch at seq[3] (beta about -0.05 rad with the default PID, d_f about 0.4 m). */
@@ -438,6 +470,7 @@ static Suite *touchdown_suite(void)
 
     tc = tcase_create("anti_windup");
     tcase_add_test(tc, pid_anti_windup_in_cross_track);
+    tcase_add_test(tc, position_jump_no_derivative_spike);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("safe_output");

@@ -4,13 +4,16 @@
  *        cross-track error with integral anti-windup (dock_pid.h; Fossen, ref. [40]).
  *
  *     e = y_B                                      (eq. 8)
- *     u = PID(e)   with |ki*I| <= integral_limit_rad, |u| <= heading_limit_rad
+ *     u = kp e + ki I + kd v_y   (I = integral of e dt) with |ki*I| <= integral_limit_rad,
+ *                                |u| <= heading_limit_rad   (dock_pid_step_rate)
  *     psi_d = wrap(-u),   surge_ref = u_dock
  *
  * Sign: e > 0 (vehicle to starboard of the centre line) gives psi_d < 0, i.e. the vehicle turns
  * back towards the line. The integral supplies the crab angle that holds the line in a cross
- * current. The derivative is taken on the error difference at the fixed step dt_s (first step
- * after reset: 0). Mode DOCK_MODE_CROSS_TRACK (DOCK_FLAG_MODE_CHANGED on the first valid step);
+ * current. The D term uses the measured rate of the error: the path is the x axis of {D}, so
+ * de/dt = v_y over ground (dock_input_t.vel_y_mps) exactly. The position is not differenced, so a
+ * jump of the position estimate (a USBL fix correcting the navigation filter) moves psi_d by
+ * kp * dy only, with no derivative spike. Mode DOCK_MODE_CROSS_TRACK (DOCK_FLAG_MODE_CHANGED on the first valid step);
  * DOCK_FLAG_INTEGRATOR_LIMITED / DOCK_FLAG_OUTPUT_SATURATED from the PID; DOCK_FLAG_PAST_STATION
  * when x_B >= 0. Defaults: see docs/parameters.md for their derivation.
  */
@@ -30,7 +33,7 @@ extern "C" {
 #define DOCK_CROSS_TRACK_DEFAULT_DT_S 0.1f               /**< default guidance step [s] (10 Hz) */
 #define DOCK_CROSS_TRACK_DEFAULT_KP_RAD_PER_M 0.18f      /**< default kp [rad/m] (about 1 / 5.5 m) */
 #define DOCK_CROSS_TRACK_DEFAULT_KI_RAD_PER_M_S 0.004f   /**< default ki [rad/(m s)] */
-#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] */
+#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] (per m/s of v_y) */
 #define DOCK_CROSS_TRACK_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f /**< default |ki*I| limit [rad] (57 deg) */
 #define DOCK_CROSS_TRACK_DEFAULT_HEADING_LIMIT_RAD 1.04719755f /**< default |psi_d| limit [rad] (60 deg) */
 #define DOCK_CROSS_TRACK_MAX_HEADING_LIMIT_RAD 1.57079632679f  /**< largest accepted heading limit [rad] (90 deg) */
@@ -40,7 +43,7 @@ typedef struct {
     float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
     float kp_rad_per_m;        /**< proportional gain [rad/m], >= 0; default 0.18 */
     float ki_rad_per_m_s;      /**< integral gain [rad/(m s)], >= 0; default 0.004 */
-    float kd_rad_s_per_m;      /**< derivative gain [rad s/m], >= 0; default 0.2 */
+    float kd_rad_s_per_m;      /**< derivative gain [rad s/m] on the measured v_y [m/s], >= 0; default 0.2 */
     float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
     float heading_limit_rad;   /**< limit of |psi_d| [rad], 0 < limit <= pi/2; default pi/3 (60 deg) */
 } dock_cross_track_params_t;
@@ -49,7 +52,7 @@ typedef struct {
 typedef struct {
     uint32_t init_marker;        /**< DOCK_CROSS_TRACK_INIT_MARKER once init/reset */
     int32_t mode;                /**< dock_mode_t: DOCK_MODE_UNINIT or DOCK_MODE_CROSS_TRACK */
-    dock_pid_state_t pid;        /**< PID on e */
+    dock_pid_state_t pid;        /**< PID on e (D from v_y) */
     float last_heading_ref_rad;  /**< last valid heading reference [rad] (held by the safe output) */
     uint8_t has_output;          /**< 1 after the first valid step */
 } dock_cross_track_state_t;

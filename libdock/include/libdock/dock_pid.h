@@ -4,9 +4,13 @@
  *        integration while the output is saturated) and output saturation. Fixed step dt_s.
  *
  * Output u = kp*e + ki*I + kd*de/dt with I = integral of e dt, |ki*I| <= integral_limit and
- * |u| <= output_limit. The derivative uses the error difference (first step: 0). Used by the
- * cross-track, touchdown and sideslip laws (survey eq. 8 and Section III-C; anti-windup as in
- * Fossen, Marine Control Systems, ref. [40]).
+ * |u| <= output_limit. Two ways to get de/dt, same anti-windup, saturation and checks otherwise:
+ *   - dock_pid_step: the error difference (e_k - e_{k-1}) / dt_s (first step after reset: 0);
+ *   - dock_pid_step_rate: a measured rate of the error given by the caller (no differencing, so a
+ *     jump of a corrected position estimate gives no derivative spike).
+ * The cross-track, touchdown and sideslip laws use dock_pid_step_rate with de/dt = v_y over
+ * ground (survey eq. 8 and Section III-C; anti-windup as in Fossen, Marine Control Systems,
+ * ref. [40]).
  */
 #ifndef LIBDOCK_DOCK_PID_H
 #define LIBDOCK_DOCK_PID_H
@@ -20,18 +24,23 @@ extern "C" {
 #define DOCK_PID_MAX_ABS_ERROR 1.0e6f  /**< |error| above this is rejected (DOCK_E_INPUT_RANGE) [error unit] */
 #define DOCK_PID_TERM_LIMIT 1.0e30f    /**< each of the P, I, D terms is clamped to this before summing,
                                             so that overflowing products never make NaN [output unit] */
+#define DOCK_PID_MAX_ABS_ERROR_RATE 1.0e6f /**< |error_rate| above this is rejected by
+                                                dock_pid_step_rate (DOCK_E_INPUT_RANGE) [error unit / s] */
 
 typedef struct {
     float kp;               /**< proportional gain [output unit / error unit], >= 0 */
     float ki;               /**< integral gain [output unit / (error unit s)], >= 0 */
-    float kd;               /**< derivative gain [output unit s / error unit], >= 0 */
+    float kd;               /**< derivative gain [output unit s / error unit], >= 0: multiplies the
+                                 error difference per dt_s (dock_pid_step) or the measured error
+                                 rate (dock_pid_step_rate) */
     float integral_limit;   /**< anti-windup limit on |ki * I| [output unit], >= 0 */
     float output_limit;     /**< saturation of |u| [output unit], > 0 */
 } dock_pid_params_t;
 
 typedef struct {
     float integral;         /**< I, integral of the error [error unit s] */
-    float prev_error;       /**< error of the previous step [error unit] */
+    float prev_error;       /**< error of the previous step [error unit] (kept by both steps; only
+                                 dock_pid_step's D term reads it) */
     uint8_t has_prev;       /**< 1 once prev_error is valid */
 } dock_pid_state_t;
 
@@ -42,7 +51,8 @@ dock_status_t dock_pid_validate(const dock_pid_params_t *params);
 dock_status_t dock_pid_reset(dock_pid_state_t *state);
 
 /**
- * One PID step.
+ * One PID step, D term from the error difference: D = kd * (e - prev_error) / dt_s (0 on the
+ * first step after reset or when kd == 0).
  *
  * I_new = I + e*dt (explicit Euler), clamped to |ki*I_new| <= integral_limit; if the unsaturated
  * output exceeds output_limit with the same sign as e, I keeps its old value (conditional
@@ -60,6 +70,28 @@ dock_status_t dock_pid_reset(dock_pid_state_t *state);
  */
 dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *params, float error,
                             float dt_s, float *output, uint32_t *flags);
+
+/**
+ * One PID step, D term from a measured rate of the error: D = kd * error_rate, clamped to
+ * +-DOCK_PID_TERM_LIMIT. The error history is not used (prev_error is still updated, so that a
+ * later dock_pid_step differences from this step's error). P, I, anti-windup, saturation, flags
+ * and state update are those of dock_pid_step.
+ * @param error      the error e [error unit]
+ * @param error_rate the measured de/dt [error unit / s] (e.g. v_y over ground [m/s] for e = y
+ *                   of a path parallel to the x axis)
+ * @param dt_s       step [s] (integration step of I), > 0
+ * @param output     out: u [output unit]
+ * @param flags      out (may be NULL): DOCK_FLAG_INTEGRATOR_LIMITED and/or
+ *                   DOCK_FLAG_OUTPUT_SATURATED are OR-ed in
+ * @return DOCK_OK; DOCK_E_NULL (output 0 if output is not NULL); DOCK_E_INPUT_NONFINITE (error,
+ *         error_rate or dt_s not finite) / DOCK_E_INPUT_RANGE (|error| > DOCK_PID_MAX_ABS_ERROR,
+ *         |error_rate| > DOCK_PID_MAX_ABS_ERROR_RATE, dt_s <= 0 or dt_s > DOCK_MAX_DT_S): state
+ *         untouched, output 0. The params are not re-validated here: call dock_pid_validate once
+ *         before use.
+ */
+dock_status_t dock_pid_step_rate(dock_pid_state_t *state, const dock_pid_params_t *params,
+                                 float error, float error_rate, float dt_s, float *output,
+                                 uint32_t *flags);
 
 #ifdef __cplusplus
 }

@@ -4,6 +4,9 @@
  *
  * Phases (dock_mode_t):
  *  - DOCK_MODE_SS_CROSS_TRACK: cross-track PID (dock_pid.h) on e = y_B, psi_d = -PID(e) = beta.
+ *    In this phase and in SS_PARALLEL the PID's D term is kd * v_y with the measured velocity over
+ *    ground (vel_y_mps): both paths are parallel to the x axis, so de/dt = v_y exactly, and a jump
+ *    of the position estimate moves psi_d by kp * dy only (dock_pid_step_rate).
  *    Change point 1 ("beta has settled"): for settle_time_s without interruption
  *    |e| <= settle_cross_track_m, |dy_B/dt| (vel_y_mps, over ground) <= settle_lateral_speed_mps
  *    and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
@@ -21,8 +24,8 @@
  *    current, the extra speed carries the vehicle upstream. Change point 2: y_B reaches y_off
  *    ((y_B - y_off) sgn(y_off) <= 0). Abort (also to SS_PARALLEL) when the vehicle drifts the wrong
  *    way by more than settle_cross_track_m or after slide_max_time_s. The output of the step on
- *    which a phase ends is already the next phase's. The PID is stepped with zero error here
- *    (integral and previous error kept: no derivative kick at change point 2).
+ *    which a phase ends is already the next phase's. The PID is not stepped here (its
+ *    integral is kept; its D term reads v_y, so change point 2 brings no derivative kick).
  *  - DOCK_MODE_SS_PARALLEL: the PID on e = y_B - y_off (path parallel to the axis), surge u_dock.
  *  - DOCK_MODE_SS_FINAL (change point 3: d = -x_B <= final_distance_m, entered from any phase):
  *    with the vector from the AUV to the station e_x = -x_B, e_y = -y_B, rho = |(e_x, e_y)|,
@@ -56,7 +59,7 @@ typedef struct {
     float dt_s;                    /**< guidance step [s] (0.1) */
     float kp_rad_per_m;            /**< PID kp [rad/m] (0.18) */
     float ki_rad_per_m_s;          /**< PID ki [rad/(m s)] (0.004) */
-    float kd_rad_s_per_m;          /**< PID kd [rad s/m] (0.3) */
+    float kd_rad_s_per_m;          /**< PID kd [rad s/m] on the measured v_y [m/s] (0.3) */
     float integral_limit_rad;      /**< |ki*I| limit [rad] (0.9) */
     float heading_limit_rad;       /**< |beta| limit [rad], (0, pi/2] (1.2217: 70 deg) */
     float settle_cross_track_m;    /**< change point 1: |e| bound [m] (0.5) */

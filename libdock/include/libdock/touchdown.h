@@ -5,7 +5,9 @@
  *        brings the heading to the station heading (0) at the station.
  *
  * Phase DOCK_MODE_TD_CROSS_TRACK: the cross-track PID (cross_track.h) gives the crab angle
- *     beta = wrap(-PID(y_B)),  psi_d = beta.
+ *     beta = wrap(-PID(y_B)),  psi_d = beta,
+ * its D term on the measured rate de/dt = v_y over ground (dock_input_t.vel_y_mps; the path is
+ * the x axis), never on a difference of the position estimate (dock_pid_step_rate).
  * Each step it computes, with d = -x_B (eq. 9),
  *     d_f = k * |beta * pi * u_dock / (2 r_max)|      (eqs. 11-12: d_f,min from the peak rate of (10))
  * and switches to DOCK_MODE_TD_FINAL_ALIGN (DOCK_FLAG_MODE_CHANGED) on the first step with
@@ -34,7 +36,7 @@ extern "C" {
 #define DOCK_TOUCHDOWN_DEFAULT_DT_S 0.1f               /**< default guidance step [s] (10 Hz) */
 #define DOCK_TOUCHDOWN_DEFAULT_KP_RAD_PER_M 0.18f      /**< default kp [rad/m] (as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_KI_RAD_PER_M_S 0.004f   /**< default ki [rad/(m s)] (as cross_track.h) */
-#define DOCK_TOUCHDOWN_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] (as cross_track.h) */
+#define DOCK_TOUCHDOWN_DEFAULT_KD_RAD_S_PER_M 0.2f     /**< default kd [rad s/m] (per m/s of v_y; as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f /**< default |ki*I| limit [rad] (as cross_track.h) */
 #define DOCK_TOUCHDOWN_DEFAULT_HEADING_LIMIT_RAD 1.04719755f /**< default |beta| limit [rad] (60 deg) */
 #define DOCK_TOUCHDOWN_DEFAULT_YAW_RATE_MAX_RADPS 0.3f /**< default r_max [rad/s] (assumed vehicle yaw-rate limit) */
@@ -49,7 +51,7 @@ typedef struct {
     float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
     float kp_rad_per_m;        /**< cross-track proportional gain [rad/m], >= 0; default 0.18 */
     float ki_rad_per_m_s;      /**< cross-track integral gain [rad/(m s)], >= 0; default 0.004 */
-    float kd_rad_s_per_m;      /**< cross-track derivative gain [rad s/m], >= 0; default 0.2 */
+    float kd_rad_s_per_m;      /**< cross-track derivative gain [rad s/m] on the measured v_y [m/s], >= 0; default 0.2 */
     float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
     float heading_limit_rad;   /**< limit of |beta| [rad], 0 < limit <= pi/2; default pi/3 */
     float yaw_rate_max_radps;  /**< r_max, the vehicle's yaw-rate limit [rad/s], DOCK_TOUCHDOWN_MIN_YAW_RATE_MAX_RADPS <= r_max <= DOCK_MAX_ABS_YAW_RATE_RADPS; default 0.3 */
@@ -60,7 +62,7 @@ typedef struct {
 typedef struct {
     uint32_t init_marker;        /**< DOCK_TOUCHDOWN_INIT_MARKER once init/reset */
     int32_t mode;                /**< dock_mode_t: UNINIT, TD_CROSS_TRACK or TD_FINAL_ALIGN */
-    dock_pid_state_t pid;        /**< cross-track PID on e = y_B */
+    dock_pid_state_t pid;        /**< cross-track PID on e = y_B (D from v_y) */
     float beta_rad;              /**< crab angle beta: latest in cross-track, frozen in final alignment [rad] */
     float d_f_m;                 /**< switch distance d_f: latest in cross-track, frozen in final alignment [m] */
     float last_heading_ref_rad;  /**< last valid heading reference [rad] (held by the safe output) */
