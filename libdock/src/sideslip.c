@@ -122,6 +122,8 @@ dock_status_t dock_sideslip_reset(dock_sideslip_state_t *state)
         state->last_heading_ref_rad = 0.0f;
         state->has_output = 0u;
         state->settle_timer_s = 0.0f;
+        state->settle_beta_min_rad = 0.0f;
+        state->settle_beta_max_rad = 0.0f;
         state->beta_hold_rad = 0.0f;
         state->offset_y_m = 0.0f;
         state->beta0_rad = 0.0f;
@@ -243,15 +245,27 @@ dock_status_t dock_sideslip_step(dock_sideslip_state_t *state, const dock_sidesl
             heading = -u_pid;
             computed = 1;
             if (st == DOCK_OK) {
-                const float rate = (s.has_output != 0u)
-                                       ? (fabsf(heading - s.last_heading_ref_rad) / params->dt_s)
-                                       : (2.0f * params->settle_rate_radps);
-                if ((fabsf(y) <= params->settle_cross_track_m) &&
-                    (fabsf(input->vel_y_mps) <= params->settle_lateral_speed_mps) &&
-                    (rate <= params->settle_rate_radps)) {
-                    s.settle_timer_s += params->dt_s;
+                /* beta has settled when, over the whole window, it stays inside a band of
+                 * settle_rate_radps * settle_time_s (a bound on its mean rate). A per-step rate
+                 * would be reset by every navigation fix's kp * dy at Level 2. */
+                const float band_rad = params->settle_rate_radps * params->settle_time_s;
+                if ((s.has_output == 0u) || (fabsf(y) > params->settle_cross_track_m) ||
+                    (fabsf(input->vel_y_mps) > params->settle_lateral_speed_mps)) {
+                    s.settle_timer_s = 0.0f; /* the first step has no previous beta */
+                } else if (s.settle_timer_s <= 0.0f) {
+                    s.settle_beta_min_rad = heading; /* a window starts */
+                    s.settle_beta_max_rad = heading;
+                    s.settle_timer_s = params->dt_s;
                 } else {
-                    s.settle_timer_s = 0.0f;
+                    s.settle_beta_min_rad = (heading < s.settle_beta_min_rad) ? heading : s.settle_beta_min_rad;
+                    s.settle_beta_max_rad = (heading > s.settle_beta_max_rad) ? heading : s.settle_beta_max_rad;
+                    if ((s.settle_beta_max_rad - s.settle_beta_min_rad) > band_rad) {
+                        s.settle_beta_min_rad = heading; /* left the band: a new window */
+                        s.settle_beta_max_rad = heading;
+                        s.settle_timer_s = params->dt_s;
+                    } else {
+                        s.settle_timer_s += params->dt_s;
+                    }
                 }
                 if (s.settle_timer_s >= params->settle_time_s) {
                     /* Change point 1. */

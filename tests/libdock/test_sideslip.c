@@ -182,21 +182,29 @@ typedef struct {
     float vel_y;
     float y_step;   /* y ramps by this per step (heading-rate condition) */
     int settles;    /* 1: change point 1 within 110 steps */
+    float jitter;   /* y alternates by +-jitter from step to step (a noisy estimate) */
 } settle_case_t;
 
 /* On the line with the crab steady: the timer runs from step 2 (step 1 has no previous beta) and
  * reaches 10 s after 100 increments of 0.1 s: the change at step 101 (one later with float
  * rounding; the D term is kd * v_y, constant here, so it never resets the timer). */
 static const settle_case_t SETTLE[] = {
-    {"on the line, steady", 0.0f, 0.0f, 0.0f, 1},
-    {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1},
-    {"|e| = 0.55 > 0.5", 0.55f, 0.0f, 0.0f, 0},
-    {"lateral speed 0.019 <= 0.02", 0.0f, 0.019f, 0.0f, 1},
-    {"lateral speed -0.021 > 0.02", 0.0f, -0.021f, 0.0f, 0},
+    {"on the line, steady", 0.0f, 0.0f, 0.0f, 1, 0.0f},
+    {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1, 0.0f},
+    {"|e| = 0.55 > 0.5", 0.55f, 0.0f, 0.0f, 0, 0.0f},
+    {"lateral speed 0.019 <= 0.02", 0.0f, 0.019f, 0.0f, 1, 0.0f},
+    {"lateral speed -0.021 > 0.02", 0.0f, -0.021f, 0.0f, 0, 0.0f},
     /* y ramps 0.001 m/step: d beta/dt = kp*0.001/0.1 + ki*|y| <= 0.0018 + 0.0004 < 0.005 */
-    {"beta rate 0.0022 rad/s", -0.05f, 0.0f, 0.001f, 1},
-    /* y ramps 0.004 m/step: d beta/dt >= kp*0.004/0.1 = 0.0072 > 0.005 */
-    {"beta rate 0.0072 rad/s", -0.2f, 0.0f, 0.004f, 0},
+    {"beta rate 0.0022 rad/s", -0.05f, 0.0f, 0.001f, 1, 0.0f},
+    /* y ramps 0.004 m/step: d beta/dt >= kp*0.004/0.1 = 0.0072 > 0.005: beta leaves the
+     * 0.05 rad band after about 0.05 / 0.0072 = 7 s, so no 10 s window completes */
+    {"beta rate 0.0072 rad/s", -0.2f, 0.0f, 0.004f, 0, 0.0f},
+    /* A noisy estimate: e alternates +-0.1 m, so beta = -(kp e + ki I) alternates by
+     * kp * 0.2 = 0.18 * 0.2 = 0.036 rad each step (0.36 rad/s as a per-step rate) but stays inside
+     * the band settle_rate * settle_time = 0.005 * 10 = 0.05 rad (I adds < 1e-4 rad): settles. */
+    {"estimate jitter +-0.10 m inside the 0.05 rad band", 0.0f, 0.0f, 0.0f, 1, 0.10f},
+    /* +-0.15 m: beta swings by 0.18 * 0.3 = 0.054 rad > 0.05: every window is cut short. */
+    {"estimate jitter +-0.15 m beyond the band", 0.0f, 0.0f, 0.0f, 0, 0.15f},
 };
 
 START_TEST(change_point_1)
@@ -209,7 +217,7 @@ START_TEST(change_point_1)
     int changed_at = -1;
     init_default(&s, &p);
     for (k = 1; (k <= 110) && (changed_at < 0); ++k) {
-        dock_input_t in = mk(-250.0f, c->y + c->y_step * (float)k);
+        dock_input_t in = mk(-250.0f, c->y + c->y_step * (float)k + (((k % 2) != 0) ? c->jitter : -c->jitter));
         in.vel_y_mps = c->vel_y;
         ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
         if ((k > 1) && ((out.flags & DOCK_FLAG_MODE_CHANGED) != 0u)) {

@@ -9,7 +9,9 @@
  *    of the position estimate moves psi_d by kp * dy only (dock_pid_step_rate).
  *    Change point 1 ("beta has settled"): for settle_time_s without interruption
  *    |e| <= settle_cross_track_m, |dy_B/dt| (vel_y_mps, over ground) <= settle_lateral_speed_mps
- *    and |beta_k - beta_{k-1}| / dt_s <= settle_rate_radps.
+ *    and beta stays inside a band of settle_rate_radps * settle_time_s over the window (its mean
+ *    rate is at most settle_rate_radps; a per-step rate bound would be reset by every
+ *    navigation fix at Level 2). The first step (no previous beta) never counts.
  *    At change point 1 the offset y_off is planned (and frozen) on the side the current comes from
  *    (v_c = current_y_mps: a current towards +y comes from the -y side):
  *      y_off = -sgn(v_c) * min(offset_max_m, offset_gain * |v_c| * final_distance_m / u_t),
@@ -84,6 +86,8 @@ typedef struct {
     float last_heading_ref_rad;    /**< last valid heading reference [rad] */
     uint8_t has_output;            /**< 1 once last_heading_ref_rad is valid */
     float settle_timer_s;          /**< time the change-point-1 conditions have held [s] */
+    float settle_beta_min_rad;     /**< smallest beta of the current settle window [rad] */
+    float settle_beta_max_rad;     /**< largest beta of the current settle window [rad] */
     float beta_hold_rad;           /**< beta_1, held during the slide-out [rad] */
     float offset_y_m;              /**< y_off planned at change point 1 [m] */
     float beta0_rad;               /**< beta_0 at change point 3 [rad] */
