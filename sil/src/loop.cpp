@@ -1,6 +1,8 @@
 // Testable pieces of the SIL loop: see sil/include/sil/loop.hpp and docs/sil-loop.md.
 #include "sil/loop.hpp"
 
+#include "sil/angle.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -92,7 +94,7 @@ bool find_crossing(double plane_x_m, const NoseSample& a, const NoseSample& b, C
     c->x_m = plane_x_m;
     c->y_m = lerp(a.nose_m[1], b.nose_m[1]);
     c->z_m = lerp(a.nose_m[2], b.nose_m[2]);
-    c->heading_rad = wrap_angle(a.heading_rad + f * wrap_angle(b.heading_rad - a.heading_rad));
+    c->heading_rad = wrap_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad));
     c->vel_x_mps = lerp(a.vel_d_mps[0], b.vel_d_mps[0]);
     c->vel_y_mps = lerp(a.vel_d_mps[1], b.vel_d_mps[1]);
     const double vz = lerp(a.vel_d_mps[2], b.vel_d_mps[2]);

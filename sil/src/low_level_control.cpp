@@ -2,6 +2,8 @@
 // docs/parameters.md.
 #include "sil/low_level_control.hpp"
 
+#include "sil/angle.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,8 +12,6 @@
 namespace sil {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double clampd(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
@@ -33,18 +33,6 @@ void check_map(const ThrusterStaticMap& m, const char* name) {
 }
 
 }  // namespace
-
-double wrap_angle(double a) {
-    if (!std::isfinite(a)) {
-        return a;
-    }
-    double w = std::fmod(a + kPi, 2.0 * kPi);
-    if (w < 0.0) {
-        w += 2.0 * kPi;
-    }
-    w -= kPi;
-    return (w >= kPi) ? -kPi : w;
-}
 
 // ---------------------------------------------------------------- static map and its inverse
 double ThrusterStaticMap::thrust(double setpoint, double inflow_mps) const {
@@ -158,7 +146,7 @@ dock::thruster_cmd_t LowLevelControl::step(int64_t utime, double heading_ref_rad
     const double psi = nav.heading_rad;
 
     // Heading -> yaw-rate reference: P, limited to r_max, slew-limited.
-    const double r_cmd = clampd(p_.heading_kp_per_s * wrap_angle(heading_ref_rad - psi),
+    const double r_cmd = clampd(p_.heading_kp_per_s * wrap_pi(heading_ref_rad - psi),
                                 -p_.yaw_rate_max_radps, p_.yaw_rate_max_radps);
     const double r_prev = yaw_rate_ref_;
     const double dr_max = p_.yaw_rate_ref_slew_radps2 * dt;

@@ -32,6 +32,7 @@
 #include <dock/thrusters_t.hpp>
 #include <dock/usbl_fix_t.hpp>
 
+#include "sil/angle.hpp"
 #include "sil/guidance_adapter.hpp"
 #include "sil/loop.hpp"
 #include "sil/low_level_control.hpp"
@@ -328,7 +329,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
         y0 += rng.uniform(-start_perturbation::kPositionM, start_perturbation::kPositionM);
         psi0 += rng.uniform(-start_perturbation::kHeadingRad, start_perturbation::kHeadingRad);
     }
-    psi0 = wrap_angle(psi0);
+    psi0 = wrap_pi(psi0);
 
     Plant plant;
     const StationParams& station = plant.station().params();

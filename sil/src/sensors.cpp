@@ -13,8 +13,6 @@ namespace sil {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::int64_t to_utime(double t_s) noexcept { return static_cast<std::int64_t>(std::llround(t_s * 1e6)); }
 
 void require(bool ok, const std::string& what) {
@@ -55,6 +53,7 @@ std::int64_t period_steps(double rate_hz, double dt_s, const char* name) {
 
 }  // namespace
 
+// Declared in angle.hpp (the one angle wrap of the bench).
 double wrap_pi(double angle_rad) noexcept {
     if (!std::isfinite(angle_rad)) {
         return angle_rad;

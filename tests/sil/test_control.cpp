@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "sil/angle.hpp"
 #include "sil/low_level_control.hpp"
 #include "sil/rng.hpp"
 
@@ -58,7 +59,7 @@ struct TestVehicle {
         dock::nav_estimate_t e{};
         e.utime = utime;
         e.level = 1;
-        e.heading_rad = sil::wrap_angle(psi);
+        e.heading_rad = sil::wrap_pi(psi);
         e.surge_mps = u;
         e.yaw_rate_radps = r;
         e.z_m = z;
@@ -101,12 +102,12 @@ Trace run_closed_loop(sil::LowLevelControl& ctl, TestVehicle& v, double psi_ref,
 
 // ------------------------------------------------------------------------------------------
 START_TEST(test_wrap_angle) {
-    ck_assert_double_eq_tol(sil::wrap_angle(0.0), 0.0, 1e-15);
-    ck_assert_double_eq_tol(sil::wrap_angle(kPi), -kPi, 1e-12);      // [-pi, pi): pi maps to -pi
-    ck_assert_double_eq_tol(sil::wrap_angle(-kPi), -kPi, 1e-12);
-    ck_assert_double_eq_tol(sil::wrap_angle(3.0 * kPi / 2.0), -kPi / 2.0, 1e-12);
-    ck_assert_double_eq_tol(sil::wrap_angle(-7.0), -7.0 + 2.0 * kPi, 1e-12);
-    ck_assert_double_eq_tol(sil::wrap_angle(20.0), 20.0 - 6.0 * kPi, 1e-12);
+    ck_assert_double_eq_tol(sil::wrap_pi(0.0), 0.0, 1e-15);
+    ck_assert_double_eq_tol(sil::wrap_pi(kPi), -kPi, 1e-12);      // [-pi, pi): pi maps to -pi
+    ck_assert_double_eq_tol(sil::wrap_pi(-kPi), -kPi, 1e-12);
+    ck_assert_double_eq_tol(sil::wrap_pi(3.0 * kPi / 2.0), -kPi / 2.0, 1e-12);
+    ck_assert_double_eq_tol(sil::wrap_pi(-7.0), -7.0 + 2.0 * kPi, 1e-12);
+    ck_assert_double_eq_tol(sil::wrap_pi(20.0), 20.0 - 6.0 * kPi, 1e-12);
 }
 END_TEST
 
@@ -185,10 +186,10 @@ START_TEST(test_yaw_rate_limit_heading_step) {
     ck_assert_double_le(tr.max_abs_r, 1.02 * p.yaw_rate_max_radps);
     // the limit is actually reached (the step is large enough to saturate the reference)
     ck_assert_double_ge(tr.max_abs_r, 0.95 * p.yaw_rate_max_radps);
-    ck_assert_double_lt(std::fabs(sil::wrap_angle(v.psi - step)), 0.01);
+    ck_assert_double_lt(std::fabs(sil::wrap_pi(v.psi - step)), 0.01);
     ck_assert_double_le(tr.max_abs_setpoint, 1.0);
     // and the other way round (-150 deg from there), same limits
-    const Trace tr2 = run_closed_loop(ctl, v, sil::wrap_angle(step - 2.0 * step), 1.0, 60.0, 80.0);
+    const Trace tr2 = run_closed_loop(ctl, v, sil::wrap_pi(step - 2.0 * step), 1.0, 60.0, 80.0);
     ck_assert_double_le(tr2.max_abs_r_ref, p.yaw_rate_max_radps);
     ck_assert_double_le(tr2.max_abs_r, 1.02 * p.yaw_rate_max_radps);
 }

@@ -125,7 +125,4 @@ private:
     bool has_prev_ = false;
 };
 
-/// Wraps an angle to [-pi, pi).
-double wrap_angle(double a);
-
 }  // namespace sil

@@ -14,6 +14,7 @@
 #include <dock/dvl_t.hpp>
 #include <dock/usbl_fix_t.hpp>
 
+#include "sil/angle.hpp"
 #include "sil/rng.hpp"
 
 namespace sil {
@@ -76,9 +77,6 @@ SensorParams default_sensor_params();
 
 /// Throws std::invalid_argument naming the first bad field (non-finite, negative, out of range).
 void validate_sensor_params(const SensorParams& params);
-
-/// Wraps an angle to [-pi, pi).
-double wrap_pi(double angle_rad) noexcept;
 
 /// True when every field of the truth is finite.
 bool truth_is_finite(const SensorTruth& truth) noexcept;
