@@ -13,13 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "sil/angle.hpp"
 #include "sil/guidance_adapter.hpp"
 #include "sil/loop.hpp"
 #include "sil/run.hpp"
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const char* const kUsage =
     "usage: dock-sim --method NAME [options]\n"
@@ -158,7 +157,7 @@ Options parse(int argc, char** argv) {
             const std::vector<double> s = parse_list(arg, need(), 3);
             o.spec.start_x_m = s[0];
             o.spec.start_y_m = s[1];
-            o.spec.start_heading_rad = s[2] * kPi / 180.0;
+            o.spec.start_heading_rad = s[2] * sil::kPi / 180.0;
         } else if (arg == "--dock-speed") {
             o.spec.dock_speed_mps = parse_double(arg, need());
             if (!(o.spec.dock_speed_mps > 0.0)) {
@@ -210,7 +209,7 @@ int main(int argc, char** argv) {
             "method=%s level=%d current=%.3f,%.3f current_index=%d trial=%d outcome=%s mouth_crossed=%d "
             "mouth_y=%.4f m mouth_heading=%.3f deg sim_time=%.2f s wall_time=%.4f s\n",
             r.method.c_str(), r.level, r.current_x_mps, r.current_y_mps, r.current_index, r.trial,
-            r.outcome_name.c_str(), r.mouth_crossed, r.mouth_y_m, r.mouth_heading_rad * 180.0 / kPi, r.sim_time_s,
+            r.outcome_name.c_str(), r.mouth_crossed, r.mouth_y_m, r.mouth_heading_rad * 180.0 / sil::kPi, r.sim_time_s,
             r.wall_time_s);
     } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "dock-sim: invalid scenario: %s\n", e.what());

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sil/angle.hpp"
+
 namespace sil {
 
 namespace {
@@ -21,7 +23,6 @@ struct OdeThreadData {
     ~OdeThreadData() { dCleanupODEAllDataForThread(); }
 };
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kEndStopContacts = 4;  // capsule-box gives at most a few points
 
 Eigen::Matrix3d body_rotation(dBodyID b) {
@@ -42,10 +43,9 @@ Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw) {
     return m;
 }
 
-double wrap_pi(double a) {
-    // atan2 gives (-pi, pi]; map +pi to -pi so that the range is [-pi, pi).
-    return (a >= kPi) ? a - 2.0 * kPi : a;
-}
+// atan2 gives [-pi, pi]; map +pi to -pi so that the range is [-pi, pi). Not sil::wrap_pi: that one
+// rounds every value through fmod(a + pi, 2 pi) - pi, which would move in-range headings by an ulp.
+double fold_atan2(double a) { return (a >= kPi) ? a - 2.0 * kPi : a; }
 
 void check_finite_array(const double* v, int n, const char* what) {
     for (int i = 0; i < n; ++i) {
@@ -341,7 +341,7 @@ void Plant::update_truth() {
         sum += p[i] + vg[i] + w[i];
     }
     const double s20 = std::max(-1.0, std::min(1.0, R(2, 0)));
-    truth_.rpy_rad = {std::atan2(R(2, 1), R(2, 2)), -std::asin(s20), wrap_pi(std::atan2(R(1, 0), R(0, 0)))};
+    truth_.rpy_rad = {std::atan2(R(2, 1), R(2, 2)), -std::asin(s20), fold_atan2(std::atan2(R(1, 0), R(0, 0)))};
     const ThrusterState& ts = thrusters_.state();
     truth_.setpoint = ts.setpoint;
     truth_.rotor_rps = ts.rotor_rps;

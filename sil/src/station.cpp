@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sil/angle.hpp"
+
 namespace sil {
 
 namespace {
@@ -13,7 +15,6 @@ void require(bool ok, const std::string& what) {
     }
 }
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 void validate(const StationParams& p) {

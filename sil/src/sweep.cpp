@@ -32,6 +32,8 @@
 
 #include <lcm/eventlog.h>
 
+#include "sil/angle.hpp"
+
 #ifndef SIL_SWEEP_VERSION
 #define SIL_SWEEP_VERSION "unknown"
 #endif
@@ -44,7 +46,6 @@ const char* const kResultsChannel = "RUN_RESULT";
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAxisStepsPerMps = 1e9; // grid values are rounded to 1e-9 m/s
 constexpr double kAxisTolerance = 1e-9; // currents compare equal within this [m/s]
 constexpr double kMaxCurrent = 5.0;     // sanity bound on a grid value [m/s]

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sil/angle.hpp"
+
 namespace sil {
 
 namespace {
@@ -14,7 +16,6 @@ void require(bool ok, const std::string& what) {
 }
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
 bool non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 void validate(const VehicleParams& p) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sil/angle.hpp"
 #include "sil/low_level_control.hpp"
 #include "sil/run.hpp"
 #include "sil/vehicle_params.hpp"
@@ -36,7 +37,7 @@ constexpr double kDivergedM = 1.0e4;        ///< diverged: |CG position| beyond 
 /// heading in that order).
 namespace start_perturbation {
 constexpr double kPositionM = 0.5;                              ///< x and y in +-0.5 m
-constexpr double kHeadingRad = 1.0 * 3.14159265358979323846 / 180.0;  ///< heading in +-1 deg
+constexpr double kHeadingRad = 1.0 * kPi / 180.0;  ///< heading in +-1 deg
 }  // namespace start_perturbation
 
 /// Default docking speed of a level (1.0, 1.0, 0.3 m/s); throws std::invalid_argument otherwise.

@@ -21,6 +21,7 @@
 #include <dock/nav_estimate_t.hpp>
 #include <dock/usbl_fix_t.hpp>
 
+#include "sil/angle.hpp"
 #include "sil/sensors.hpp"
 
 namespace sil {
@@ -30,9 +31,9 @@ namespace sil {
 struct NavigationParams {
     double usbl_range_sigma_m = 0.05;          ///< slant-range noise, constant part [m]
     double usbl_range_sigma_per_m = 0.001;     ///< slant-range noise per metre of range [m/m]
-    double usbl_bearing_sigma_rad = 0.2 * 3.14159265358979323846 / 180.0;   ///< bearing noise [rad]
-    double usbl_elevation_sigma_rad = 0.5 * 3.14159265358979323846 / 180.0; ///< elevation noise [rad]
-    double heading_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0;        ///< AHRS heading noise [rad]
+    double usbl_bearing_sigma_rad = 0.2 * kPi / 180.0;   ///< bearing noise [rad]
+    double usbl_elevation_sigma_rad = 0.5 * kPi / 180.0; ///< elevation noise [rad]
+    double heading_sigma_rad = 0.1 * kPi / 180.0;        ///< AHRS heading noise [rad]
     double dvl_bottom_sigma_mps = 0.003;       ///< bottom-track noise per axis [m/s]
     double dvl_water_sigma_mps = 0.0075;       ///< water-track noise per axis [m/s]
     double dvl_period_s = 0.2;                 ///< DVL sample period (each sample is held this long) [s]

@@ -33,8 +33,8 @@ struct UsblParams {
     double rate_hz = 1.0;                    ///< interrogation rate [Hz] (Stonefish example)
     double range_sigma_m = 0.05;             ///< slant-range noise, constant part [m] (Stonefish example)
     double range_sigma_per_m = 0.001;        ///< slant-range noise growing with range [m/m] (assumption: sound-speed error 1.5/1500)
-    double bearing_sigma_rad = 0.2 * 3.14159265358979323846 / 180.0;   ///< horizontal angle noise [rad] (Stonefish example 0.2 deg)
-    double elevation_sigma_rad = 0.5 * 3.14159265358979323846 / 180.0; ///< vertical angle noise [rad] (Stonefish example 0.5 deg)
+    double bearing_sigma_rad = 0.2 * kPi / 180.0;   ///< horizontal angle noise [rad] (Stonefish example 0.2 deg)
+    double elevation_sigma_rad = 0.5 * kPi / 180.0; ///< vertical angle noise [rad] (Stonefish example 0.5 deg)
     double sound_speed_mps = 1500.0;         ///< speed of sound; latency = 2 R / c (two-way travel) [m/s]
     double min_range_m = 0.5;                ///< no fix below this slant range (near field) [m] (assumption)
     double max_range_m = 1000.0;             ///< no fix beyond this slant range [m] (assumption)
@@ -43,8 +43,8 @@ struct UsblParams {
     double outlier_prob = 0.02;              ///< probability that a delivered fix is an outlier [1] (assumption)
     double outlier_range_min_m = 5.0;        ///< outlier range error magnitude, lower bound [m] (assumption)
     double outlier_range_max_m = 30.0;       ///< outlier range error magnitude, upper bound [m] (assumption)
-    double outlier_bearing_min_rad = 3.0 * 3.14159265358979323846 / 180.0;  ///< outlier bearing error magnitude, lower bound [rad]
-    double outlier_bearing_max_rad = 15.0 * 3.14159265358979323846 / 180.0; ///< outlier bearing error magnitude, upper bound [rad]
+    double outlier_bearing_min_rad = 3.0 * kPi / 180.0;  ///< outlier bearing error magnitude, lower bound [rad]
+    double outlier_bearing_max_rad = 15.0 * kPi / 180.0; ///< outlier bearing error magnitude, upper bound [rad]
 };
 
 /// Teledyne WHN 600 DVL (values close to its public simulator settings; docs/parameters.md).
@@ -61,7 +61,7 @@ struct DvlParams {
 /// AHRS (IMU + compass) heading and yaw rate, and the pressure depth sensor, one message.
 struct AhrsDepthParams {
     double rate_hz = 10.0;                   ///< measurement rate [Hz] (assumption: the navigation and control rate)
-    double heading_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0; ///< heading noise [rad] (Stonefish compass example 0.1 deg)
+    double heading_sigma_rad = 0.1 * kPi / 180.0; ///< heading noise [rad] (Stonefish compass example 0.1 deg)
     double yaw_rate_sigma_radps = 0.001;     ///< yaw-rate noise [rad/s] (assumption)
     double depth_sigma_m = 0.02;             ///< depth noise [m] (assumption)
 };
