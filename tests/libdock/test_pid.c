@@ -7,6 +7,66 @@
 
 #include "libdock/dock_pid.h"
 
+/* ---- the two variants: every behaviour they share is tested on both ------------------------- */
+
+typedef enum { PID_DIFF = 0, PID_RATE = 1, PID_N_VARIANTS = 2 } pid_variant_t;
+
+#define RUN_DIFF (1u << PID_DIFF) /**< the case runs for dock_pid_step */
+#define RUN_RATE (1u << PID_RATE) /**< the case runs for dock_pid_step_rate */
+#define RUN_BOTH (RUN_DIFF | RUN_RATE)
+
+static const char *const VARIANT_NAME[PID_N_VARIANTS] = {"dock_pid_step", "dock_pid_step_rate"};
+
+/* One step of either variant. error_rate is read by dock_pid_step_rate only (dock_pid_step
+ * differences the errors itself). */
+static dock_status_t pid_step_v(pid_variant_t v, dock_pid_state_t *s, const dock_pid_params_t *p,
+                                float error, float error_rate, float dt_s, float *u, uint32_t *f)
+{
+    return (v == PID_RATE) ? dock_pid_step_rate(s, p, error, error_rate, dt_s, u, f)
+                           : dock_pid_step(s, p, error, dt_s, u, f);
+}
+
+/* Tables whose rows run for one variant or both: loop index i of tcase_add_loop_test counts the
+ * (row, variant) runs in order. `variants` points at row 0's mask, stride is the row size. */
+static int pid_run_count(const unsigned *variants, size_t stride, int n_rows)
+{
+    int runs = 0;
+    int r;
+    for (r = 0; r < n_rows; ++r) {
+        const unsigned m = *(const unsigned *)(const void *)((const char *)variants +
+                                                             ((size_t)r * stride));
+        runs += (int)(m & RUN_DIFF) + (int)((m & RUN_RATE) >> PID_RATE);
+    }
+    return runs;
+}
+
+static int pid_run_pick(const unsigned *variants, size_t stride, int n_rows, int i,
+                        pid_variant_t *v)
+{
+    int left = i;
+    int r;
+    for (r = 0; r < n_rows; ++r) {
+        const unsigned m = *(const unsigned *)(const void *)((const char *)variants +
+                                                             ((size_t)r * stride));
+        int k;
+        for (k = 0; k < PID_N_VARIANTS; ++k) {
+            if ((m & (1u << k)) != 0u) {
+                if (left == 0) {
+                    *v = (pid_variant_t)k;
+                    return r;
+                }
+                --left;
+            }
+        }
+    }
+    ck_abort_msg("loop index %d past the table", i);
+    return -1;
+}
+
+#define N_ROWS(t) ((int)(sizeof(t) / sizeof((t)[0])))
+#define RUNS(t) pid_run_count(&(t)[0].variants, sizeof((t)[0]), N_ROWS(t))
+#define PICK(t, i, v) (&(t)[pid_run_pick(&(t)[0].variants, sizeof((t)[0]), N_ROWS(t), (i), (v))])
+
 static dock_pid_params_t pid_params(float kp, float ki, float kd, float ilim, float olim)
 {
     dock_pid_params_t p;
@@ -71,95 +131,123 @@ START_TEST(reset_zeroes)
 }
 END_TEST
 
-/* ---- P, I, D terms by hand (tolerance 1e-6 unless stated) ------------------------------------ */
+/* ---- P, I, D terms by hand: step scripts run against both variants ----------------------- */
 
-START_TEST(proportional)
-{
-    const dock_pid_params_t p = pid_params(2.0f, 0.0f, 0.0f, 0.0f, 10.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 0.3f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq_tol(u, 0.6f, 1e-6f); /* 2 * 0.3 */
-    ck_assert_uint_eq(f, 0u);
-    ck_assert_int_eq(dock_pid_step(&s, &p, -1.25f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq_tol(u, -2.5f, 1e-6f); /* 2 * -1.25 */
-    ck_assert_float_eq(s.integral, 0.0f); /* ki = 0: I held at 0 */
-}
-END_TEST
+#define SAME(x) {(x), (x)}     /* the same expected output for both variants */
+#define FLAGS_UNCHECKED 0xFFFFFFFFu /* flags not checked: the step is given flags = NULL */
+#define PID_MAX_STEPS 3
 
-START_TEST(integral)
-{
+typedef struct {
+    float error;
+    float error_rate;          /* read by dock_pid_step_rate only */
+    float dt_s;
+    float u[PID_N_VARIANTS];   /* expected output per variant (NAN where the case does not run) */
+    float u_tol;               /* 0: exact */
+    uint32_t flags;            /* expected flags of this step alone, or FLAGS_UNCHECKED */
+    float integral;            /* expected I after the step; NAN: not checked */
+    float i_tol;               /* 0: exact */
+} pid_step_row_t;
+
+typedef struct {
+    const char *what;
+    unsigned variants;
+    dock_pid_params_t p;       /* kp, ki, kd, integral_limit, output_limit */
+    int n_steps;
+    pid_step_row_t step[PID_MAX_STEPS];
+} pid_script_t;
+
+static const pid_script_t SCRIPTS[] = {
+    /* kp = 2: u = 2 * 0.3 = 0.6, then 2 * -1.25 = -2.5; ki = 0: I held at 0. */
+    {"proportional", RUN_BOTH, {2.0f, 0.0f, 0.0f, 0.0f, 10.0f}, 2,
+     {{0.3f, 0.0f, 0.1f, SAME(0.6f), 1e-6f, 0u, NAN, 0.0f},
+      {-1.25f, 0.0f, 0.1f, SAME(-2.5f), 1e-6f, FLAGS_UNCHECKED, 0.0f, 0.0f}}},
     /* ki = 0.5, e = 1, dt = 0.1: I = 0.1, 0.2, 0.3 -> u = 0.05, 0.10, 0.15 */
-    const dock_pid_params_t p = pid_params(0.0f, 0.5f, 0.0f, 10.0f, 10.0f);
-    const float expect[3] = {0.05f, 0.10f, 0.15f};
+    {"integral", RUN_BOTH, {0.0f, 0.5f, 0.0f, 10.0f, 10.0f}, 3,
+     {{1.0f, 0.0f, 0.1f, SAME(0.05f), 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {1.0f, 0.0f, 0.1f, SAME(0.10f), 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {1.0f, 0.0f, 0.1f, SAME(0.15f), 1e-6f, FLAGS_UNCHECKED, 0.3f, 1e-6f}}},
+    /* kd = 1, dt = 0.1, errors 1, 1.5, 1.5. dock_pid_step: first step D = 0 (no previous error);
+     * then (1.5 - 1)/0.1 = 5; then 0. dock_pid_step_rate: D = 1 * rate from the first step on,
+     * rates 0.8, -2, 0: u = 0.8, -2, 0. */
+    {"derivative", RUN_BOTH, {0.0f, 0.0f, 1.0f, 0.0f, 10.0f}, 3,
+     {{1.0f, 0.8f, 0.1f, {0.0f, 0.8f}, 0.0f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {1.5f, -2.0f, 0.1f, {5.0f, -2.0f}, 1e-5f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {1.5f, 0.0f, 0.1f, {0.0f, 0.0f}, 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f}}},
+    /* kp = 1, ki = 0.2, kd = 0.5, dt = 0.5.
+     * Step 1, e = 2, rate = -1: P = 2, I = 2*0.5 = 1 -> 0.2*1 = 0.2.
+     *   dock_pid_step: D = 0 (first step): u = 2.2.
+     *   dock_pid_step_rate: D = 0.5*(-1) = -0.5: u = 2 + 0.2 - 0.5 = 1.7.
+     * Step 2, e = 1, rate = 3: P = 1, I = 1 + 0.5 = 1.5 -> 0.3.
+     *   dock_pid_step: D = 0.5 * (1 - 2) / 0.5 = -1: u = 0.3.
+     *   dock_pid_step_rate: D = 0.5*3 = 1.5: u = 2.8.
+     * No step saturates: flags 0. */
+    {"P + I + D", RUN_BOTH, {1.0f, 0.2f, 0.5f, 5.0f, 10.0f}, 2,
+     {{2.0f, -1.0f, 0.5f, {2.2f, 1.7f}, 1e-6f, 0u, 1.0f, 1e-6f},
+      {1.0f, 3.0f, 0.5f, {0.3f, 2.8f}, 1e-6f, 0u, 1.5f, 1e-6f}}},
+    /* kp = 10, |u| <= 0.5: 10 * 1 -> 0.5, 10 * -1 -> -0.5 (saturated); 10 * 0.05 = 0.5: at the
+     * limit, not saturated. */
+    {"output saturation", RUN_BOTH, {10.0f, 0.0f, 0.0f, 0.0f, 0.5f}, 3,
+     {{1.0f, 0.0f, 0.1f, SAME(0.5f), 0.0f, DOCK_FLAG_OUTPUT_SATURATED, NAN, 0.0f},
+      {-1.0f, 0.0f, 0.1f, SAME(-0.5f), 0.0f, DOCK_FLAG_OUTPUT_SATURATED, NAN, 0.0f},
+      {0.05f, 0.0f, 0.1f, SAME(0.5f), 1e-6f, 0u, NAN, 0.0f}}},
+    /* The measured D term drives the conditional integration. kp = 1, ki = 1, kd = 1, |u| <= 1,
+     * dt = 0.1.
+     * e = 0.5, rate = 2: u = 0.5 + 0.05 + 2 = 2.55 > 1 with e > 0: I stays 0, u = 2.5 -> 1,
+     *   both flags.
+     * e = 0.5, rate = -5: u = 0.5 + 0.05 - 5 = -4.45: saturated, but against e: I = 0.05 is
+     *   integrated, u = -1, only OUTPUT_SATURATED.
+     * e = 0.5, rate = 0: I = 0.1: u = 0.5 + 0.1 = 0.6, no flag. */
+    {"conditional integration on the measured rate", RUN_RATE, {1.0f, 1.0f, 1.0f, 10.0f, 1.0f}, 3,
+     {{0.5f, 2.0f, 0.1f, {NAN, 1.0f}, 0.0f,
+       DOCK_FLAG_INTEGRATOR_LIMITED | DOCK_FLAG_OUTPUT_SATURATED, 0.0f, 0.0f},
+      {0.5f, -5.0f, 0.1f, {NAN, -1.0f}, 0.0f, DOCK_FLAG_OUTPUT_SATURATED, 0.05f, 1e-7f},
+      {0.5f, 0.0f, 0.1f, {NAN, 0.6f}, 1e-6f, 0u, NAN, 0.0f}}},
+};
+
+START_TEST(script_table)
+{
+    pid_variant_t v = PID_DIFF;
+    const pid_script_t *c = PICK(SCRIPTS, _i, &v);
+    const char *name = VARIANT_NAME[v];
     dock_pid_state_t s;
     int k;
     (void)dock_pid_reset(&s);
-    for (k = 0; k < 3; ++k) {
-        float u = 0.0f;
-        ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, NULL), DOCK_OK);
-        ck_assert_float_eq_tol(u, expect[k], 1e-6f);
+    for (k = 0; k < c->n_steps; ++k) {
+        const pid_step_row_t *r = &c->step[k];
+        const int check_flags = (r->flags != FLAGS_UNCHECKED);
+        float u = 99.0f;
+        uint32_t f = 0u;
+        ck_assert_msg(!isnan(r->u[v]), "%s, %s, step %d: no expected output", c->what, name, k);
+        ck_assert_msg(pid_step_v(v, &s, &c->p, r->error, r->error_rate, r->dt_s, &u,
+                                 check_flags ? &f : NULL) == DOCK_OK,
+                      "%s, %s, step %d: status", c->what, name, k);
+        if (r->u_tol > 0.0f) {
+            ck_assert_msg(fabsf(u - r->u[v]) < r->u_tol,
+                          "%s, %s, step %d: u %.9g, expected %.9g +- %g", c->what, name, k,
+                          (double)u, (double)r->u[v], (double)r->u_tol);
+        } else {
+            ck_assert_msg(u == r->u[v], "%s, %s, step %d: u %.9g, expected exactly %.9g", c->what,
+                          name, k, (double)u, (double)r->u[v]);
+        }
+        if (check_flags) {
+            ck_assert_msg(f == r->flags, "%s, %s, step %d: flags 0x%x, expected 0x%x", c->what,
+                          name, k, (unsigned)f, (unsigned)r->flags);
+        }
+        if (!isnan(r->integral)) {
+            if (r->i_tol > 0.0f) {
+                ck_assert_msg(fabsf(s.integral - r->integral) < r->i_tol,
+                              "%s, %s, step %d: I %.9g, expected %.9g +- %g", c->what, name, k,
+                              (double)s.integral, (double)r->integral, (double)r->i_tol);
+            } else {
+                ck_assert_msg(s.integral == r->integral, "%s, %s, step %d: I %.9g, expected %.9g",
+                              c->what, name, k, (double)s.integral, (double)r->integral);
+            }
+        }
     }
-    ck_assert_float_eq_tol(s.integral, 0.3f, 1e-6f);
 }
 END_TEST
 
-START_TEST(derivative)
-{
-    /* kd = 1, dt = 0.1: first step D = 0 (no previous error); then (1.5 - 1)/0.1 = 5. */
-    const dock_pid_params_t p = pid_params(0.0f, 0.0f, 1.0f, 0.0f, 10.0f);
-    dock_pid_state_t s;
-    float u = 99.0f;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, NULL), DOCK_OK);
-    ck_assert_float_eq(u, 0.0f);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.5f, 0.1f, &u, NULL), DOCK_OK);
-    ck_assert_float_eq_tol(u, 5.0f, 1e-5f);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.5f, 0.1f, &u, NULL), DOCK_OK);
-    ck_assert_float_eq_tol(u, 0.0f, 1e-6f);
-}
-END_TEST
-
-START_TEST(pid_sum)
-{
-    /* kp = 1, ki = 0.2, kd = 0.5, dt = 0.5. Step 1, e = 2: P = 2, I = 1 -> 0.2, D = 0: u = 2.2.
-     * Step 2, e = 1: P = 1, I = 1.5 -> 0.3, D = 0.5 * (1 - 2) / 0.5 = -1: u = 0.3. */
-    const dock_pid_params_t p = pid_params(1.0f, 0.2f, 0.5f, 5.0f, 10.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 2.0f, 0.5f, &u, NULL), DOCK_OK);
-    ck_assert_float_eq_tol(u, 2.2f, 1e-6f);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.5f, &u, NULL), DOCK_OK);
-    ck_assert_float_eq_tol(u, 0.3f, 1e-6f);
-}
-END_TEST
-
-/* ---- dock_pid_step_rate: D = kd * error_rate (tolerance 1e-6 unless stated) -------------------- */
-
-START_TEST(rate_terms_by_hand)
-{
-    /* kp = 1, ki = 0.2, kd = 0.5, dt = 0.5 (pid_sum's gains).
-     * Step 1, e = 2, rate = -1: P = 2, I = 2*0.5 = 1 -> 0.2*1 = 0.2, D = 0.5*(-1) = -0.5:
-     *   u = 2 + 0.2 - 0.5 = 1.7 (the differencing step gives D = 0 on its first step: 2.2).
-     * Step 2, e = 1, rate = 3: P = 1, I = 1 + 0.5 = 1.5 -> 0.3, D = 0.5*3 = 1.5: u = 2.8
-     *   (differencing: 0.5*(1 - 2)/0.5 = -1, u = 0.3). */
-    const dock_pid_params_t p = pid_params(1.0f, 0.2f, 0.5f, 5.0f, 10.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 2.0f, -1.0f, 0.5f, &u, &f), DOCK_OK);
-    ck_assert_float_eq_tol(u, 1.7f, 1e-6f);
-    ck_assert_float_eq_tol(s.integral, 1.0f, 1e-6f);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 1.0f, 3.0f, 0.5f, &u, &f), DOCK_OK);
-    ck_assert_float_eq_tol(u, 2.8f, 1e-6f);
-    ck_assert_float_eq_tol(s.integral, 1.5f, 1e-6f);
-    ck_assert_uint_eq(f, 0u);
-}
-END_TEST
+/* ---- dock_pid_step_rate only: what the measured rate changes (tolerance 1e-6 unless stated) -- */
 
 START_TEST(rate_ignores_error_history)
 {
@@ -249,73 +337,13 @@ START_TEST(rate_matches_difference_step)
 }
 END_TEST
 
-START_TEST(rate_conditional_integration)
-{
-    /* kp = 1, ki = 1, kd = 1, |u| <= 1, dt = 0.1.
-     * e = 0.5, rate = 2: u = 0.5 + 0.05 + 2 = 2.55 > 1 with e > 0: I stays 0, u = 2.5 -> 1,
-     *   both flags.
-     * e = 0.5, rate = -5: u = 0.5 + 0.05 - 5 = -4.45: saturated, but against e: I = 0.05 is
-     *   integrated, u = -1, only OUTPUT_SATURATED.
-     * e = 0.5, rate = 0: I = 0.1: u = 0.5 + 0.1 = 0.6, no flag. */
-    const dock_pid_params_t p = pid_params(1.0f, 1.0f, 1.0f, 10.0f, 1.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 0.5f, 2.0f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq(u, 1.0f);
-    ck_assert_uint_eq(f, DOCK_FLAG_INTEGRATOR_LIMITED | DOCK_FLAG_OUTPUT_SATURATED);
-    ck_assert_float_eq(s.integral, 0.0f);
-    f = 0u;
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 0.5f, -5.0f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq(u, -1.0f);
-    ck_assert_uint_eq(f, DOCK_FLAG_OUTPUT_SATURATED);
-    ck_assert_float_eq_tol(s.integral, 0.05f, 1e-7f);
-    f = 0u;
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 0.5f, 0.0f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq_tol(u, 0.6f, 1e-6f);
-    ck_assert_uint_eq(f, 0u);
-}
-END_TEST
-
-START_TEST(rate_integral_clamp)
-{
-    /* ki = 1, |ki I| <= 0.25, e = 1, rate = 0, dt = 0.1: I = 0.1, 0.2, then clamped at 0.25 */
-    const dock_pid_params_t p = pid_params(0.0f, 1.0f, 0.0f, 0.25f, 10.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    int k;
-    (void)dock_pid_reset(&s);
-    for (k = 0; k < 3; ++k) {
-        f = 0u;
-        ck_assert_int_eq(dock_pid_step_rate(&s, &p, 1.0f, 0.0f, 0.1f, &u, &f), DOCK_OK);
-    }
-    ck_assert_float_eq_tol(u, 0.25f, 1e-6f);
-    ck_assert_uint_eq(f, DOCK_FLAG_INTEGRATOR_LIMITED);
-}
-END_TEST
-
-START_TEST(rate_extreme_values_stay_finite)
-{
-    /* kd * rate = 3e38 * 1e6 overflows float: the D term is clamped to 1e30, u to 1. */
-    const dock_pid_params_t p = pid_params(3.0e38f, 3.0e38f, 3.0e38f, 3.0e38f, 1.0f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 0.0f, 1.0e6f, 0.1f, &u, NULL), DOCK_OK);
-    ck_assert(isfinite(u) && (u == 1.0f));
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 1.0e6f, -1.0e6f, 1.0e-30f, &u, NULL), DOCK_OK);
-    ck_assert(isfinite(u) && (fabsf(u) <= 1.0f));
-    ck_assert(isfinite(s.integral));
-}
-END_TEST
-
-/* ---- anti-windup ----------------------------------------------------------------------------- */
+/* ---- anti-windup, both variants (loop index = pid_variant_t; kd = 0, so D = 0 in both) ------- */
 
 START_TEST(integral_clamp)
 {
-    /* ki = 1, |ki I| <= 0.25, e = 1, dt = 0.1: I = 0.1, 0.2, then 0.3 -> clamped to 0.25. */
+    /* ki = 1, |ki I| <= 0.25, e = 1, dt = 0.1: I = 0.1, 0.2, then 0.3 -> clamped to 0.25
+     * (only INTEGRATOR_LIMITED: |u| = 0.25 < 10). */
+    const pid_variant_t v = (pid_variant_t)_i;
     const dock_pid_params_t p = pid_params(0.0f, 1.0f, 0.0f, 0.25f, 10.0f);
     dock_pid_state_t s;
     float u = 0.0f;
@@ -324,19 +352,19 @@ START_TEST(integral_clamp)
     (void)dock_pid_reset(&s);
     for (k = 0; k < 2; ++k) {
         f = 0u;
-        ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, &f), DOCK_OK);
+        ck_assert_int_eq(pid_step_v(v, &s, &p, 1.0f, 0.0f, 0.1f, &u, &f), DOCK_OK);
         ck_assert_uint_eq(f & DOCK_FLAG_INTEGRATOR_LIMITED, 0u);
     }
     ck_assert_float_eq_tol(u, 0.2f, 1e-6f);
     for (k = 0; k < 20; ++k) {
         f = 0u;
-        ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, &f), DOCK_OK);
-        ck_assert_uint_eq(f & DOCK_FLAG_INTEGRATOR_LIMITED, DOCK_FLAG_INTEGRATOR_LIMITED);
+        ck_assert_int_eq(pid_step_v(v, &s, &p, 1.0f, 0.0f, 0.1f, &u, &f), DOCK_OK);
+        ck_assert_uint_eq(f, DOCK_FLAG_INTEGRATOR_LIMITED);
         ck_assert_float_eq_tol(u, 0.25f, 1e-6f);
     }
     /* the other side: e = -1 drives I to -0.25 */
     for (k = 0; k < 10; ++k) {
-        ck_assert_int_eq(dock_pid_step(&s, &p, -1.0f, 0.1f, &u, NULL), DOCK_OK);
+        ck_assert_int_eq(pid_step_v(v, &s, &p, -1.0f, 0.0f, 0.1f, &u, NULL), DOCK_OK);
     }
     ck_assert_float_eq_tol(u, -0.25f, 1e-6f);
     ck_assert_float_eq_tol(s.integral, -0.25f, 1e-6f);
@@ -347,6 +375,7 @@ START_TEST(conditional_integration)
 {
     /* kp = 1, ki = 1, |u| <= 1, dt = 0.1. e = 2: unsaturated 2 + 0.2 > 1 with e > 0, so I stays 0
      * and u = clamp(2) = 1 (both flags). */
+    const pid_variant_t v = (pid_variant_t)_i;
     const dock_pid_params_t p = pid_params(1.0f, 1.0f, 0.0f, 10.0f, 1.0f);
     dock_pid_state_t s;
     float u = 0.0f;
@@ -355,14 +384,14 @@ START_TEST(conditional_integration)
     (void)dock_pid_reset(&s);
     for (k = 0; k < 50; ++k) {
         f = 0u;
-        ck_assert_int_eq(dock_pid_step(&s, &p, 2.0f, 0.1f, &u, &f), DOCK_OK);
+        ck_assert_int_eq(pid_step_v(v, &s, &p, 2.0f, 0.0f, 0.1f, &u, &f), DOCK_OK);
         ck_assert_float_eq(u, 1.0f);
         ck_assert_uint_eq(f, DOCK_FLAG_INTEGRATOR_LIMITED | DOCK_FLAG_OUTPUT_SATURATED);
     }
     ck_assert_float_eq(s.integral, 0.0f); /* no windup */
     /* Back inside: e = 0.5: P = 0.5, I = 0.05: u = 0.55 at once (no wound-up integral). */
     f = 0u;
-    ck_assert_int_eq(dock_pid_step(&s, &p, 0.5f, 0.1f, &u, &f), DOCK_OK);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, 0.5f, 0.0f, 0.1f, &u, &f), DOCK_OK);
     ck_assert_float_eq_tol(u, 0.55f, 1e-6f);
     ck_assert_uint_eq(f, 0u);
 }
@@ -372,61 +401,66 @@ START_TEST(conditional_integration_unwinds)
 {
     /* I = 0.5 built first; then e = -3 saturates negative: integrating reduces |I|, so it is
      * allowed: I = 0.5 - 0.3 = 0.2. kp = 1, ki = 1, |u| <= 1, dt = 0.1. */
+    const pid_variant_t v = (pid_variant_t)_i;
     const dock_pid_params_t p = pid_params(1.0f, 1.0f, 0.0f, 10.0f, 1.0f);
     dock_pid_state_t s;
     float u = 0.0f;
     (void)dock_pid_reset(&s);
     s.integral = 0.5f;
-    ck_assert_int_eq(dock_pid_step(&s, &p, -3.0f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, -3.0f, 0.0f, 0.1f, &u, NULL), DOCK_OK);
     ck_assert_float_eq(u, -1.0f);
     ck_assert_float_eq_tol(s.integral, 0.2f, 1e-6f);
 }
 END_TEST
 
-START_TEST(output_saturation)
-{
-    const dock_pid_params_t p = pid_params(10.0f, 0.0f, 0.0f, 0.0f, 0.5f);
-    dock_pid_state_t s;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq(u, 0.5f);
-    ck_assert_uint_eq(f, DOCK_FLAG_OUTPUT_SATURATED);
-    f = 0u;
-    ck_assert_int_eq(dock_pid_step(&s, &p, -1.0f, 0.1f, &u, &f), DOCK_OK);
-    ck_assert_float_eq(u, -0.5f);
-    ck_assert_uint_eq(f, DOCK_FLAG_OUTPUT_SATURATED);
-    f = 0u;
-    ck_assert_int_eq(dock_pid_step(&s, &p, 0.05f, 0.1f, &u, &f), DOCK_OK); /* 0.5: at the limit */
-    ck_assert_float_eq_tol(u, 0.5f, 1e-6f);
-    ck_assert_uint_eq(f, 0u);
-}
-END_TEST
+/* ---- saturation ------------------------------------------------------------------------------ */
 
 START_TEST(flags_are_ored)
 {
+    const pid_variant_t v = (pid_variant_t)_i;
     const dock_pid_params_t p = pid_params(10.0f, 0.0f, 0.0f, 0.0f, 0.5f);
     dock_pid_state_t s;
     float u = 0.0f;
     uint32_t f = DOCK_FLAG_MODE_CHANGED;
     (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, &f), DOCK_OK);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, 1.0f, 0.0f, 0.1f, &u, &f), DOCK_OK);
     ck_assert_uint_eq(f, DOCK_FLAG_MODE_CHANGED | DOCK_FLAG_OUTPUT_SATURATED);
 }
 END_TEST
 
+/* Products that overflow float are clamped per term, never NaN: two steps, the first must give
+ * u == 1 exactly, the second |u| <= 1; I stays finite. kp = ki = kd = |ki I| = 3e38, |u| <= 1. */
+typedef struct {
+    const char *what;
+    unsigned variants;
+    float error[2];
+    float error_rate[2];
+    float dt_s[2];
+} extreme_case_t;
+
+static const extreme_case_t EXTREME_CASES[] = {
+    /* kp * e = 3e38 * 1e6 and, for dock_pid_step's second step, kd * 2e6 / 1e-30 overflow */
+    {"e = +-1e6 over dt = 1e-30", RUN_BOTH, {1.0e6f, -1.0e6f}, {0.0f, 0.0f}, {1.0e-30f, 1.0e-30f}},
+    /* kd * rate = 3e38 * 1e6 overflows: the D term is clamped to 1e30, u to 1 */
+    {"kd * rate = 3e38 * 1e6", RUN_RATE, {0.0f, 1.0e6f}, {1.0e6f, -1.0e6f}, {0.1f, 1.0e-30f}},
+};
+
 START_TEST(extreme_values_stay_finite)
 {
-    /* Products that overflow float (3e38 * 1e6) are clamped per term, never NaN. */
+    pid_variant_t v = PID_DIFF;
+    const extreme_case_t *c = PICK(EXTREME_CASES, _i, &v);
     const dock_pid_params_t p = pid_params(3.0e38f, 3.0e38f, 3.0e38f, 3.0e38f, 1.0f);
     dock_pid_state_t s;
     float u = 0.0f;
     (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0e6f, 1.0e-30f, &u, NULL), DOCK_OK);
-    ck_assert(isfinite(u) && (u == 1.0f));
-    ck_assert_int_eq(dock_pid_step(&s, &p, -1.0e6f, 1.0e-30f, &u, NULL), DOCK_OK);
-    ck_assert(isfinite(u) && (fabsf(u) <= 1.0f));
+    ck_assert_int_eq(pid_step_v(v, &s, &p, c->error[0], c->error_rate[0], c->dt_s[0], &u, NULL),
+                     DOCK_OK);
+    ck_assert_msg(isfinite(u) && (u == 1.0f), "%s, %s: u %g", c->what, VARIANT_NAME[v],
+                  (double)u);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, c->error[1], c->error_rate[1], c->dt_s[1], &u, NULL),
+                     DOCK_OK);
+    ck_assert_msg(isfinite(u) && (fabsf(u) <= 1.0f), "%s, %s: u %g", c->what, VARIANT_NAME[v],
+                  (double)u);
     ck_assert(isfinite(s.integral));
 }
 END_TEST
@@ -435,119 +469,71 @@ END_TEST
 
 typedef struct {
     const char *what;
+    unsigned variants;
     float error;
+    float error_rate; /* read by dock_pid_step_rate only */
     float dt_s;
     dock_status_t expect;
 } bad_input_case_t;
 
 static const bad_input_case_t BAD_INPUT_CASES[] = {
-    {"error NaN", NAN, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"error +Inf", INFINITY, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"dt NaN", 1.0f, NAN, DOCK_E_INPUT_NONFINITE},
-    {"dt -Inf", 1.0f, -INFINITY, DOCK_E_INPUT_NONFINITE},
-    {"dt zero", 1.0f, 0.0f, DOCK_E_INPUT_RANGE},
-    {"dt negative", 1.0f, -0.1f, DOCK_E_INPUT_RANGE},
-    {"dt above 10 s", 1.0f, 10.5f, DOCK_E_INPUT_RANGE},
-    {"|error| above 1e6", -2.0e6f, 0.1f, DOCK_E_INPUT_RANGE},
+    {"error NaN", RUN_BOTH, NAN, 0.1f, 0.1f, DOCK_E_INPUT_NONFINITE},
+    {"error +Inf", RUN_BOTH, INFINITY, 0.1f, 0.1f, DOCK_E_INPUT_NONFINITE},
+    {"dt NaN", RUN_BOTH, 1.0f, 0.1f, NAN, DOCK_E_INPUT_NONFINITE},
+    {"dt -Inf", RUN_BOTH, 1.0f, 0.1f, -INFINITY, DOCK_E_INPUT_NONFINITE},
+    {"dt +Inf", RUN_BOTH, 0.5f, 0.1f, INFINITY, DOCK_E_INPUT_NONFINITE},
+    {"dt zero", RUN_BOTH, 1.0f, 0.1f, 0.0f, DOCK_E_INPUT_RANGE},
+    {"dt negative", RUN_BOTH, 1.0f, 0.1f, -0.1f, DOCK_E_INPUT_RANGE},
+    {"dt above 10 s", RUN_BOTH, 1.0f, 0.1f, 10.5f, DOCK_E_INPUT_RANGE},
+    {"error below -1e6", RUN_BOTH, -2.0e6f, 0.1f, 0.1f, DOCK_E_INPUT_RANGE},
+    {"error above 1e6", RUN_BOTH, 2.0e6f, 0.1f, 0.1f, DOCK_E_INPUT_RANGE},
+    {"rate NaN", RUN_RATE, 0.5f, NAN, 0.1f, DOCK_E_INPUT_NONFINITE},
+    {"rate +Inf", RUN_RATE, 0.5f, INFINITY, 0.1f, DOCK_E_INPUT_NONFINITE},
+    {"rate -Inf", RUN_RATE, 0.5f, -INFINITY, 0.1f, DOCK_E_INPUT_NONFINITE},
+    {"rate NaN and dt zero: non-finite first", RUN_RATE, 0.5f, NAN, 0.0f, DOCK_E_INPUT_NONFINITE},
+    {"rate Inf and |error| above 1e6: non-finite first", RUN_RATE, 2.0e6f, INFINITY, 0.1f,
+     DOCK_E_INPUT_NONFINITE},
+    {"|rate| above 1e6", RUN_RATE, 0.5f, -2.0e6f, 0.1f, DOCK_E_INPUT_RANGE},
 };
 
 START_TEST(bad_input_table)
 {
-    const bad_input_case_t *c = &BAD_INPUT_CASES[_i];
+    pid_variant_t v = PID_DIFF;
+    const bad_input_case_t *c = PICK(BAD_INPUT_CASES, _i, &v);
     const dock_pid_params_t p = pid_params(1.0f, 1.0f, 1.0f, 10.0f, 10.0f);
     dock_pid_state_t s;
     dock_pid_state_t before;
     float u = 0.0f;
     uint32_t f = 0u;
     (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 0.7f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, 0.7f, 0.2f, 0.1f, &u, NULL), DOCK_OK);
     before = s;
     u = 99.0f;
-    ck_assert_msg(dock_pid_step(&s, &p, c->error, c->dt_s, &u, &f) == c->expect, "%s", c->what);
-    ck_assert_msg(u == 0.0f, "%s: output %g", c->what, (double)u);
+    ck_assert_msg(pid_step_v(v, &s, &p, c->error, c->error_rate, c->dt_s, &u, &f) == c->expect,
+                  "%s, %s", c->what, VARIANT_NAME[v]);
+    ck_assert_msg(u == 0.0f, "%s, %s: output %g", c->what, VARIANT_NAME[v], (double)u);
     ck_assert_uint_eq(f, 0u);
     ck_assert(s.integral == before.integral);
     ck_assert(s.prev_error == before.prev_error);
     ck_assert_uint_eq(s.has_prev, before.has_prev);
-}
-END_TEST
-
-typedef struct {
-    const char *what;
-    float error;
-    float error_rate;
-    float dt_s;
-    dock_status_t expect;
-} bad_rate_case_t;
-
-static const bad_rate_case_t BAD_RATE_CASES[] = {
-    {"rate NaN", 0.5f, NAN, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"rate +Inf", 0.5f, INFINITY, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"rate -Inf", 0.5f, -INFINITY, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"rate NaN and dt zero: non-finite first", 0.5f, NAN, 0.0f, DOCK_E_INPUT_NONFINITE},
-    {"rate Inf and |error| above 1e6: non-finite first", 2.0e6f, INFINITY, 0.1f,
-     DOCK_E_INPUT_NONFINITE},
-    {"error NaN", NAN, 0.1f, 0.1f, DOCK_E_INPUT_NONFINITE},
-    {"dt +Inf", 0.5f, 0.1f, INFINITY, DOCK_E_INPUT_NONFINITE},
-    {"|rate| above 1e6", 0.5f, -2.0e6f, 0.1f, DOCK_E_INPUT_RANGE},
-    {"|error| above 1e6", 2.0e6f, 0.1f, 0.1f, DOCK_E_INPUT_RANGE},
-    {"dt zero", 0.5f, 0.1f, 0.0f, DOCK_E_INPUT_RANGE},
-    {"dt above 10 s", 0.5f, 0.1f, 10.5f, DOCK_E_INPUT_RANGE},
-};
-
-START_TEST(bad_rate_input_table)
-{
-    const bad_rate_case_t *c = &BAD_RATE_CASES[_i];
-    const dock_pid_params_t p = pid_params(1.0f, 1.0f, 1.0f, 10.0f, 10.0f);
-    dock_pid_state_t s;
-    dock_pid_state_t before;
-    float u = 0.0f;
-    uint32_t f = 0u;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 0.7f, 0.2f, 0.1f, &u, NULL), DOCK_OK);
-    before = s;
-    u = 99.0f;
-    ck_assert_msg(dock_pid_step_rate(&s, &p, c->error, c->error_rate, c->dt_s, &u, &f) ==
-                      c->expect,
-                  "%s", c->what);
-    ck_assert_msg(u == 0.0f, "%s: output %g", c->what, (double)u);
-    ck_assert_uint_eq(f, 0u);
-    ck_assert(s.integral == before.integral);
-    ck_assert(s.prev_error == before.prev_error);
-    ck_assert_uint_eq(s.has_prev, before.has_prev);
-}
-END_TEST
-
-START_TEST(rate_null_pointers)
-{
-    const dock_pid_params_t p = pid_params(1.0f, 1.0f, 1.0f, 10.0f, 10.0f);
-    dock_pid_state_t s;
-    float u = 99.0f;
-    (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step_rate(NULL, &p, 1.0f, 0.1f, 0.1f, &u, NULL), DOCK_E_NULL);
-    ck_assert_float_eq(u, 0.0f);
-    u = 99.0f;
-    ck_assert_int_eq(dock_pid_step_rate(&s, NULL, 1.0f, 0.1f, 0.1f, &u, NULL), DOCK_E_NULL);
-    ck_assert_float_eq(u, 0.0f);
-    ck_assert_int_eq(dock_pid_step_rate(&s, &p, 1.0f, 0.1f, 0.1f, NULL, NULL), DOCK_E_NULL);
-    ck_assert_uint_eq(s.has_prev, 0u);
-    ck_assert_float_eq(s.integral, 0.0f);
 }
 END_TEST
 
 START_TEST(null_pointers)
 {
+    const pid_variant_t v = (pid_variant_t)_i;
     const dock_pid_params_t p = pid_params(1.0f, 1.0f, 1.0f, 10.0f, 10.0f);
     dock_pid_state_t s;
     float u = 99.0f;
     (void)dock_pid_reset(&s);
-    ck_assert_int_eq(dock_pid_step(NULL, &p, 1.0f, 0.1f, &u, NULL), DOCK_E_NULL);
+    ck_assert_int_eq(pid_step_v(v, NULL, &p, 1.0f, 0.1f, 0.1f, &u, NULL), DOCK_E_NULL);
     ck_assert_float_eq(u, 0.0f);
     u = 99.0f;
-    ck_assert_int_eq(dock_pid_step(&s, NULL, 1.0f, 0.1f, &u, NULL), DOCK_E_NULL);
+    ck_assert_int_eq(pid_step_v(v, &s, NULL, 1.0f, 0.1f, 0.1f, &u, NULL), DOCK_E_NULL);
     ck_assert_float_eq(u, 0.0f);
-    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, NULL, NULL), DOCK_E_NULL);
+    ck_assert_int_eq(pid_step_v(v, &s, &p, 1.0f, 0.1f, 0.1f, NULL, NULL), DOCK_E_NULL);
     ck_assert_uint_eq(s.has_prev, 0u);
+    ck_assert_float_eq(s.integral, 0.0f);
 }
 END_TEST
 
@@ -557,8 +543,7 @@ static Suite *pid_suite(void)
     TCase *tc;
 
     tc = tcase_create("validate");
-    tcase_add_loop_test(tc, validate_table, 0,
-                        (int)(sizeof(VALIDATE_CASES) / sizeof(VALIDATE_CASES[0])));
+    tcase_add_loop_test(tc, validate_table, 0, N_ROWS(VALIDATE_CASES));
     tcase_add_test(tc, validate_null);
     suite_add_tcase(s, tc);
 
@@ -567,41 +552,29 @@ static Suite *pid_suite(void)
     suite_add_tcase(s, tc);
 
     tc = tcase_create("terms");
-    tcase_add_test(tc, proportional);
-    tcase_add_test(tc, integral);
-    tcase_add_test(tc, derivative);
-    tcase_add_test(tc, pid_sum);
+    tcase_add_loop_test(tc, script_table, 0, RUNS(SCRIPTS));
     suite_add_tcase(s, tc);
 
     tc = tcase_create("rate");
-    tcase_add_test(tc, rate_terms_by_hand);
     tcase_add_test(tc, rate_ignores_error_history);
     tcase_add_test(tc, rate_same_history_free_output);
     tcase_add_test(tc, rate_matches_difference_step);
-    tcase_add_test(tc, rate_conditional_integration);
-    tcase_add_test(tc, rate_integral_clamp);
-    tcase_add_test(tc, rate_extreme_values_stay_finite);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("anti_windup");
-    tcase_add_test(tc, integral_clamp);
-    tcase_add_test(tc, conditional_integration);
-    tcase_add_test(tc, conditional_integration_unwinds);
+    tcase_add_loop_test(tc, integral_clamp, 0, PID_N_VARIANTS);
+    tcase_add_loop_test(tc, conditional_integration, 0, PID_N_VARIANTS);
+    tcase_add_loop_test(tc, conditional_integration_unwinds, 0, PID_N_VARIANTS);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("saturation");
-    tcase_add_test(tc, output_saturation);
-    tcase_add_test(tc, flags_are_ored);
-    tcase_add_test(tc, extreme_values_stay_finite);
+    tcase_add_loop_test(tc, flags_are_ored, 0, PID_N_VARIANTS);
+    tcase_add_loop_test(tc, extreme_values_stay_finite, 0, RUNS(EXTREME_CASES));
     suite_add_tcase(s, tc);
 
     tc = tcase_create("invalid_input");
-    tcase_add_loop_test(tc, bad_input_table, 0,
-                        (int)(sizeof(BAD_INPUT_CASES) / sizeof(BAD_INPUT_CASES[0])));
-    tcase_add_test(tc, null_pointers);
-    tcase_add_loop_test(tc, bad_rate_input_table, 0,
-                        (int)(sizeof(BAD_RATE_CASES) / sizeof(BAD_RATE_CASES[0])));
-    tcase_add_test(tc, rate_null_pointers);
+    tcase_add_loop_test(tc, bad_input_table, 0, RUNS(BAD_INPUT_CASES));
+    tcase_add_loop_test(tc, null_pointers, 0, PID_N_VARIANTS);
     suite_add_tcase(s, tc);
     return s;
 }
