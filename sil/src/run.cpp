@@ -111,9 +111,12 @@ NoseSample nose_sample(const PlantTruth& t) {
     return n;
 }
 
-SensorTruth sensor_truth_of(const PlantTruth& t) {
+// What the sensors (Levels 2/3) or the pass-through navigation (Level 1) see of a plant state:
+// sil::PlantTruth, or its PLANT_TRUTH message (same field names).
+template <class Truth>
+SensorTruth sensor_truth_of(double time_s, const Truth& t) {
     SensorTruth s;
-    s.time_s = t.time_s;
+    s.time_s = time_s;
     for (int i = 0; i < 3; ++i) {
         s.pos_m[i] = t.pos_m[i];
         s.rpy_rad[i] = t.rpy_rad[i];
@@ -121,20 +124,6 @@ SensorTruth sensor_truth_of(const PlantTruth& t) {
     for (int i = 0; i < 6; ++i) {
         s.nu_ground[i] = t.nu_ground[i];
         s.nu_water[i] = t.nu_water[i];
-    }
-    return s;
-}
-
-SensorTruth sensor_truth_of(const dock::plant_truth_t& m) {
-    SensorTruth s;
-    s.time_s = static_cast<double>(m.utime) * 1e-6;
-    for (int i = 0; i < 3; ++i) {
-        s.pos_m[i] = m.pos_m[i];
-        s.rpy_rad[i] = m.rpy_rad[i];
-    }
-    for (int i = 0; i < 6; ++i) {
-        s.nu_ground[i] = m.nu_ground[i];
-        s.nu_water[i] = m.nu_water[i];
     }
     return s;
 }
@@ -212,11 +201,11 @@ private:
 class VehicleSide {
 public:
     VehicleSide(int level, const NavPrior& prior, const GuidanceConfig& gcfg, const LowLevelControlParams& cparams)
-        : level_(level), guidance_(gcfg), control_(cparams) {
+        : guidance_(gcfg), control_(cparams) {
         nav_.reset(level, prior);
     }
     void on_truth(const lcm::ReceiveBuffer*, const std::string&, const dock::plant_truth_t* m) {
-        nav_.on_truth(sensor_truth_of(*m));
+        nav_.on_truth(sensor_truth_of(static_cast<double>(m->utime) * 1e-6, *m));
     }
     void on_usbl(const lcm::ReceiveBuffer*, const std::string&, const dock::usbl_fix_t* m) { nav_.on_usbl(*m); }
     void on_dvl(const lcm::ReceiveBuffer*, const std::string&, const dock::dvl_t* m) { nav_.on_dvl(*m); }
@@ -237,10 +226,8 @@ public:
     }
     const dock::nav_estimate_t& estimate() const { return est_; }
     const dock::guidance_ref_t& reference() const { return ref_; }
-    int level() const { return level_; }
 
 private:
-    int level_;
     Navigation nav_;
     GuidanceAdapter guidance_;
     LowLevelControl control_;
@@ -522,7 +509,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
         }
 
         if (sensors) {
-            const SensorOutputs& out = sensors->step(t, sensor_truth_of(truth));
+            const SensorOutputs& out = sensors->step(t, sensor_truth_of(truth.time_s, truth));
             if (out.has_usbl) {
                 bus.publish(kChanUsbl, out.usbl);
             }
