@@ -13,8 +13,8 @@ import lcm
 import numpy as np
 
 from ._lcm.dock import run_result_t
-from .constants import (CURRENT_VALUES_MPS, LEVELS, METHOD_NAMES, MOUTH_X_M, OUTCOME_NAMES,
-                        THROAT_X_M, TRIALS_PER_CURRENT)
+from .constants import (CURRENT_VALUES_MPS, LEVELS, METHOD_NAMES, MOUTH_RADIUS_M, MOUTH_X_M,
+                        OUTCOME_NAMES, THROAT_X_M, TRIALS_PER_CURRENT)
 
 
 def synth_runs(levels=LEVELS, methods=tuple(METHOD_NAMES), currents=CURRENT_VALUES_MPS,
@@ -32,7 +32,7 @@ def synth_runs(levels=LEVELS, methods=tuple(METHOD_NAMES), currents=CURRENT_VALU
     crossed = rng.random(n) > np.clip(badness - 0.3, 0.0, 0.95)
     y_e = rng.normal(0.0, 0.05 + 0.3 * badness)
     alpha = rng.normal(0.0, 0.05 + 0.2 * badness) - 0.3 * np.arctan2(y_e, -MOUTH_X_M)
-    inside = np.abs(y_e) < 0.5
+    inside = np.abs(y_e) < MOUTH_RADIUS_M
     outcome = np.where(~crossed, 2, np.where(inside, 0, 1))
     v1 = speed * (0.9 + 0.1 * rng.random(n))
     v2 = v1 * np.where(inside, 0.6 + 0.3 * rng.random(n), 0.0)

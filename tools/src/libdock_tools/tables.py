@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from .constants import method_name
+from .constants import MOUTH_RADIUS_M, W1, W2, method_name
 
 SCORE_DEFINITION = (
     "score: volume under max(g_bar, 0) over the current grid divided by the volume of g_bar = 1 over "
@@ -19,8 +19,8 @@ SCORE_DEFINITION = (
     "times the cell area); g_bar is the mean of g over the trials at each current; a grid point without "
     "runs counts as 0. trial mean / trial std: mean and sample standard deviation (ddof = 1) of the scores "
     "of the per-trial maps (map k holds trial k's g at every current; only complete maps are used, n maps). "
-    "g = 1 - w |e_alpha| (1 + |alpha_o|), alpha_o = atan2(-y_e, -x_e), w = 1 or 3.05; g = -1 when the "
-    "entrance plane was never crossed; a crossing outside the mouth rim (|y_e| > 0.50 m: no entry) gets "
+    f"g = 1 - w |e_alpha| (1 + |alpha_o|), alpha_o = atan2(-y_e, -x_e), w = {W1:g} or {W2:g}; g = -1 when the "
+    f"entrance plane was never crossed; a crossing outside the mouth rim (|y_e| > {MOUTH_RADIUS_M:.2f} m: no entry) gets "
     "min(g, 0) unless --literal-g. m_l: mean momentum lost between mouth and throat, eq. (42)."
 )
 
