@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core_test_util.h"
+#include "core_safe_output.h"
 #include "libdock/pure_pursuit.h"
 
 static dock_pure_pursuit_params_t g_params;
@@ -233,37 +234,6 @@ static void sequence(dock_input_t seq[4])
     seq[3] = core_input(0.5f, 0.2f, 0.0f, 0.1f, 0.2f, 1.0f);
 }
 
-START_TEST(bad_field)
-{
-    const core_law_t l = law();
-    dock_input_t seq[4];
-    sequence(seq);
-    core_check_bad_field(&l, seq, 4, 1, _i);
-    core_check_bad_field(&l, seq, 4, 3, _i);
-}
-END_TEST
-
-START_TEST(bad_first_step)
-{
-    const core_law_t l = law();
-    core_check_bad_first_step(&l);
-}
-END_TEST
-
-START_TEST(nulls)
-{
-    const core_law_t l = law();
-    core_check_step_nulls(&l);
-}
-END_TEST
-
-START_TEST(extremes)
-{
-    const core_law_t l = law();
-    core_check_extremes(&l);
-}
-END_TEST
-
 static Suite *pure_pursuit_suite(void)
 {
     Suite *s = suite_create("pure_pursuit");
@@ -291,10 +261,11 @@ static Suite *pure_pursuit_suite(void)
     suite_add_tcase(s, tc);
 
     tc = tcase_create("safe_output");
-    tcase_add_loop_test(tc, bad_field, 0, CORE_N_INPUT_FIELDS);
-    tcase_add_test(tc, bad_first_step);
-    tcase_add_test(tc, nulls);
-    tcase_add_test(tc, extremes);
+    {
+        /* bad inputs at steps 1 and 3 of sequence() */
+        static const core_safe_output_t safe = {law, sequence, 4, {1, 3}, 2};
+        core_add_safe_output_tests(tc, &safe);
+    }
     suite_add_tcase(s, tc);
     return s;
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core_test_util.h"
+#include "core_safe_output.h"
 #include "libdock/touchdown.h"
 
 #define SIXTY_DEG_F 1.0471976f
@@ -413,38 +414,6 @@ START_TEST(sequence_switches)
 }
 END_TEST
 
-START_TEST(bad_field)
-{
-    const core_law_t l = law();
-    dock_input_t seq[6];
-    sequence(seq);
-    core_check_bad_field(&l, seq, 6, 1, _i);
-    core_check_bad_field(&l, seq, 6, 3, _i); /* instead of the switching step */
-    core_check_bad_field(&l, seq, 6, 5, _i); /* in final alignment */
-}
-END_TEST
-
-START_TEST(bad_first_step)
-{
-    const core_law_t l = law();
-    core_check_bad_first_step(&l);
-}
-END_TEST
-
-START_TEST(nulls)
-{
-    const core_law_t l = law();
-    core_check_step_nulls(&l);
-}
-END_TEST
-
-START_TEST(extremes)
-{
-    const core_law_t l = law();
-    core_check_extremes(&l);
-}
-END_TEST
-
 static Suite *touchdown_suite(void)
 {
     Suite *s = suite_create("touchdown");
@@ -475,10 +444,12 @@ static Suite *touchdown_suite(void)
 
     tc = tcase_create("safe_output");
     tcase_add_test(tc, sequence_switches);
-    tcase_add_loop_test(tc, bad_field, 0, CORE_N_INPUT_FIELDS);
-    tcase_add_test(tc, bad_first_step);
-    tcase_add_test(tc, nulls);
-    tcase_add_test(tc, extremes);
+    {
+        /* bad inputs at step 1, step 3 (instead of the switching step) and step 5
+         * (in final alignment) of sequence() */
+        static const core_safe_output_t safe = {law, sequence, 6, {1, 3, 5}, 3};
+        core_add_safe_output_tests(tc, &safe);
+    }
     suite_add_tcase(s, tc);
     return s;
 }
