@@ -167,6 +167,29 @@ static inline void core_law_fresh(const core_law_t *law, core_state_buf_t *buf)
 }
 
 /**
+ * Parameters `params` that validate to `expect` (case what): init on a zeroed state returns
+ * `expect`. When that is an error, step refuses the state init left (DOCK_E_STATE), and a state
+ * initialised with the law's own params refuses `params` at step time with status `expect` and
+ * the safe output's DOCK_FLAG_INPUT_INVALID. The state and output are left in *st and *out for
+ * the suite's own checks of its state.
+ */
+static inline void core_check_init_params(const core_law_t *law, const void *params,
+                                          dock_status_t expect, const char *what,
+                                          core_state_buf_t *st, dock_output_t *out)
+{
+    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
+    ck_assert(law->state_size <= sizeof st->bytes);
+    memset(st, 0, sizeof *st);
+    ck_assert_msg(law->init(st->bytes, params) == expect, "%s: init", what);
+    if (expect != DOCK_OK) {
+        ck_assert_int_eq(law->step(st->bytes, params, &in, out), DOCK_E_STATE);
+        ck_assert_int_eq(law->init(st->bytes, law->params), DOCK_OK);
+        ck_assert_msg(law->step(st->bytes, params, &in, out) == expect, "%s: step", what);
+        ck_assert_uint_eq(out->flags, DOCK_FLAG_INPUT_INVALID);
+    }
+}
+
+/**
  * Safe-output path: run seq[0..n) on a reference state; run seq[0..at), then `bad` (expected
  * status `expect`), then seq[at..n) on a second state. The bad step must return `expect`, write
  * the safe output (held heading of the previous step, surge DOCK_SAFE_SURGE_MPS, mode kept, only

@@ -105,21 +105,14 @@ static const validate_case_t VALIDATE_CASES[] = {
 START_TEST(validate_table)
 {
     const validate_case_t *c = &VALIDATE_CASES[_i];
-    dock_cross_track_state_t s;
+    const core_law_t l = law();
+    core_state_buf_t st;
     dock_output_t out;
-    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
     ck_assert_msg(dock_cross_track_validate(&c->p) == c->expect, "%s", c->what);
-    memset(&s, 0, sizeof s);
-    ck_assert_msg(dock_cross_track_init(&s, &c->p) == c->expect, "%s: init", c->what);
+    core_check_init_params(&l, &c->p, c->expect, c->what, &st, &out);
     if (c->expect != DOCK_OK) {
-        dock_cross_track_params_t good;
-        ck_assert_int_eq(dock_cross_track_step(&s, &c->p, &in, &out), DOCK_E_STATE);
-        (void)dock_cross_track_default_params(&good);
-        ck_assert_int_eq(dock_cross_track_init(&s, &good), DOCK_OK);
-        ck_assert_msg(dock_cross_track_step(&s, &c->p, &in, &out) == c->expect, "%s: step",
-                      c->what);
-        ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-        ck_assert_uint_eq(s.pid.has_prev, 0u);
+        ck_assert_uint_eq(((const dock_cross_track_state_t *)(const void *)st.bytes)->pid.has_prev,
+                          0u);
     }
 }
 END_TEST

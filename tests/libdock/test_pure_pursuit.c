@@ -78,29 +78,21 @@ static const validate_case_t VALIDATE_CASES[] = {
 START_TEST(validate_table)
 {
     const validate_case_t *c = &VALIDATE_CASES[_i];
+    const core_law_t l = law();
     dock_pure_pursuit_params_t p;
-    dock_pure_pursuit_state_t s;
+    core_state_buf_t st;
     dock_output_t out;
-    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
     p.dt_s = c->dt_s;
     p.lookahead_m = c->lookahead_m;
     ck_assert_msg(dock_pure_pursuit_validate(&p) == c->expect, "%s", c->what);
-    /* init reports the same code; a failed init leaves a state that step refuses */
-    memset(&s, 0, sizeof s);
-    ck_assert_msg(dock_pure_pursuit_init(&s, &p) == c->expect, "%s: init", c->what);
+    /* init reports the same code; a failed init leaves a state that step refuses, and a good
+     * state refuses the bad params at step time, with the safe output (held: the measured
+     * heading 0.2 rad, no output yet) */
+    core_check_init_params(&l, &p, c->expect, c->what, &st, &out);
     if (c->expect != DOCK_OK) {
-        ck_assert_int_eq(dock_pure_pursuit_step(&s, &p, &in, &out), DOCK_E_STATE);
-        /* and a good state refuses the bad params at step time, with the safe output */
-        {
-            dock_pure_pursuit_params_t good;
-            (void)dock_pure_pursuit_default_params(&good);
-            ck_assert_int_eq(dock_pure_pursuit_init(&s, &good), DOCK_OK);
-            ck_assert_msg(dock_pure_pursuit_step(&s, &p, &in, &out) == c->expect, "%s: step",
-                          c->what);
-            ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-            ck_assert_float_eq(out.heading_ref_rad, 0.2f);
-            ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
-        }
+        ck_assert_float_eq(out.heading_ref_rad, 0.2f);
+        ck_assert_int_eq(((const dock_pure_pursuit_state_t *)(const void *)st.bytes)->mode,
+                         DOCK_MODE_UNINIT);
     }
 }
 END_TEST

@@ -118,23 +118,17 @@ static const validate_case_t VALIDATE_CASES[] = {
 START_TEST(validate_table)
 {
     const validate_case_t *c = &VALIDATE_CASES[_i];
+    const core_law_t l = law();
     dock_touchdown_params_t p;
-    dock_touchdown_state_t s;
+    core_state_buf_t st;
     dock_output_t out;
-    const dock_input_t in = core_input(-50.0f, 1.0f, 0.2f, 0.0f, 0.0f, 1.0f);
     (void)dock_touchdown_default_params(&p);
     *(float *)(void *)((char *)&p + c->field) = c->value;
     ck_assert_msg(dock_touchdown_validate(&p) == c->expect, "%s", c->what);
-    memset(&s, 0, sizeof s);
-    ck_assert_msg(dock_touchdown_init(&s, &p) == c->expect, "%s: init", c->what);
+    core_check_init_params(&l, &p, c->expect, c->what, &st, &out);
     if (c->expect != DOCK_OK) {
-        dock_touchdown_params_t good;
-        ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_E_STATE);
-        (void)dock_touchdown_default_params(&good);
-        ck_assert_int_eq(dock_touchdown_init(&s, &good), DOCK_OK);
-        ck_assert_msg(dock_touchdown_step(&s, &p, &in, &out) == c->expect, "%s: step", c->what);
-        ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
-        ck_assert_int_eq(s.mode, DOCK_MODE_UNINIT);
+        ck_assert_int_eq(((const dock_touchdown_state_t *)(const void *)st.bytes)->mode,
+                         DOCK_MODE_UNINIT);
     }
 }
 END_TEST
