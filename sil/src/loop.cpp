@@ -1,10 +1,10 @@
 // Testable pieces of the SIL loop: see sil/include/sil/loop.hpp and docs/sil-loop.md.
 #include "sil/loop.hpp"
 
-#include "sil/angle.hpp"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "sil/angle.hpp"
 
 namespace sil {
 

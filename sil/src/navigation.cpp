@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "sil/rotation.hpp"
+
 namespace sil {
 
 namespace {
@@ -32,14 +34,6 @@ Eigen::Matrix2d rot2(double psi) {
     Eigen::Matrix2d r;
     r << c, -s, s, c;
     return r;
-}
-
-// Rotation body -> {D}, ZYX Euler.
-Eigen::Matrix3d rot_nb(const double rpy[3]) {
-    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-        .toRotationMatrix();
 }
 
 bool positive_definite(const Eigen::Matrix2d& m) {

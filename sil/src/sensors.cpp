@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "sil/rotation.hpp"
 #include "sil/seed.hpp"
 
 namespace sil {
@@ -31,14 +32,6 @@ void require_pos(double v, const char* name) {
 
 void require_prob(double v, const char* name) {
     require(std::isfinite(v) && v >= 0.0 && v <= 1.0, std::string(name) + " must be in [0, 1] (got " + std::to_string(v) + ")");
-}
-
-// Rotation body -> {D}, ZYX Euler (roll phi, pitch theta, heading psi).
-Eigen::Matrix3d rot_nb(const double rpy[3]) {
-    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-        .toRotationMatrix();
 }
 
 std::int64_t period_steps(double rate_hz, double dt_s, const char* name) {
