@@ -189,6 +189,32 @@ static inline void core_check_init_params(const core_law_t *law, const void *par
     }
 }
 
+/** One step of a flag check: the input's x, the flag bits looked at and their expected value. */
+typedef struct {
+    float x_m;
+    uint32_t mask;   /**< bits of out.flags compared; 0xFFFFFFFFu: all of them */
+    uint32_t expect; /**< expected (out.flags & mask) */
+} core_flag_step_t;
+
+/** From a fresh state, step core_input(steps[k].x_m, y_m, 0, 0, 0, 1) for k = 0 .. n-1: every
+ *  step DOCK_OK and (out.flags & mask) == expect. */
+static inline void core_check_flag_steps(const core_law_t *law, float y_m,
+                                         const core_flag_step_t *steps, int n)
+{
+    core_state_buf_t st;
+    int k;
+    core_law_fresh(law, &st);
+    for (k = 0; k < n; ++k) {
+        const dock_input_t in = core_input(steps[k].x_m, y_m, 0.0f, 0.0f, 0.0f, 1.0f);
+        dock_output_t out;
+        ck_assert_int_eq(law->step(st.bytes, law->params, &in, &out), DOCK_OK);
+        ck_assert_msg((out.flags & steps[k].mask) == steps[k].expect,
+                      "%s: x %g: flags 0x%x, mask 0x%x, expected 0x%x", law->name,
+                      (double)steps[k].x_m, (unsigned)out.flags, (unsigned)steps[k].mask,
+                      (unsigned)steps[k].expect);
+    }
+}
+
 /**
  * Safe-output path: run seq[0..n) on a reference state; run seq[0..at), then `bad` (expected
  * status `expect`), then seq[at..n) on a second state. The bad step must return `expect`, write

@@ -219,19 +219,14 @@ END_TEST
 
 START_TEST(past_station)
 {
-    dock_pgcc_state_t s;
-    dock_output_t out;
-    dock_input_t in = core_input(-0.001f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f);
-    (void)law();
-    ck_assert_int_eq(dock_pgcc_init(&s, &g_params), DOCK_OK);
-    ck_assert_int_eq(dock_pgcc_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_uint_eq(out.flags & DOCK_FLAG_PAST_STATION, 0u);
-    in.x_m = 0.0f;
-    ck_assert_int_eq(dock_pgcc_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_uint_eq(out.flags & DOCK_FLAG_PAST_STATION, DOCK_FLAG_PAST_STATION);
-    in.x_m = 2.0f;
-    ck_assert_int_eq(dock_pgcc_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_uint_eq(out.flags, DOCK_FLAG_PAST_STATION);
+    /* x = -0.001: not past; x = 0: past; x = 2: past and no other flag */
+    static const core_flag_step_t steps[3] = {
+        {-0.001f, DOCK_FLAG_PAST_STATION, 0u},
+        {0.0f, DOCK_FLAG_PAST_STATION, DOCK_FLAG_PAST_STATION},
+        {2.0f, 0xFFFFFFFFu, DOCK_FLAG_PAST_STATION},
+    };
+    const core_law_t l = law();
+    core_check_flag_steps(&l, 0.0f, steps, 3);
 }
 END_TEST
 

@@ -206,13 +206,10 @@ static const past_case_t PAST_CASES[] = {
 
 START_TEST(past_station)
 {
-    dock_pure_pursuit_state_t s;
-    dock_output_t out;
-    const dock_input_t in = core_input(PAST_CASES[_i].x, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
-    (void)law();
-    ck_assert_int_eq(dock_pure_pursuit_init(&s, &g_params), DOCK_OK);
-    ck_assert_int_eq(dock_pure_pursuit_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_uint_eq(out.flags & DOCK_FLAG_PAST_STATION, PAST_CASES[_i].expect);
+    /* one step from a fresh state per row, y = 1 */
+    const core_flag_step_t step = {PAST_CASES[_i].x, DOCK_FLAG_PAST_STATION, PAST_CASES[_i].expect};
+    const core_law_t l = law();
+    core_check_flag_steps(&l, 1.0f, &step, 1);
 }
 END_TEST
 
