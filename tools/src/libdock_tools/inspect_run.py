@@ -36,6 +36,19 @@ def _draw_funnel(ax):
     ax.plot([THROAT_X_M, THROAT_X_M], [-THROAT_RADIUS_M, THROAT_RADIUS_M], "k:", lw=0.8)
 
 
+def _decorate(ax, xlabel=None, ylabel=None, title=None, legend=False):
+    """Axis labels, title, legend and grid of one panel of the inspect figure."""
+    if xlabel is not None:
+        ax.set_xlabel(xlabel)
+    if ylabel is not None:
+        ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title)
+    if legend:
+        ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
 def _t(arr):
     return arr["utime"].astype(float) * 1e-6
 
@@ -143,11 +156,7 @@ def inspect_figure(run, path):
     if has(nav):
         ax.plot(nav["x_m"], nav["y_m"], "b--", lw=0.8, label="estimate")
     _draw_funnel(ax)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m] (starboard)")
-    ax.set_title("trajectory in {D}")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="x [m]", ylabel="y [m] (starboard)", title="trajectory in {D}", legend=True)
 
     ax = axs[0, 1]
     if has(truth):
@@ -159,10 +168,7 @@ def inspect_figure(run, path):
     _draw_funnel(ax)
     ax.set_xlim(-15, TUBE_LENGTH_M + 0.5)
     ax.set_ylim(-3, 3)
-    ax.set_xlabel("x [m]")
-    ax.set_title("last 15 m with the funnel")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="x [m]", title="last 15 m with the funnel", legend=True)
 
     ax = axs[0, 2]
     if has(truth):
@@ -173,9 +179,7 @@ def inspect_figure(run, path):
         ax.plot(sc["x_m"], sc["y_m"], "ro", ms=4)
     ax.set_xlim(-2.0, TUBE_LENGTH_M + 0.2)
     ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_title("entrance (nose)")
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="x [m]", title="entrance (nose)")
 
     ax = axs[1, 0]
     if has(truth):
@@ -184,10 +188,7 @@ def inspect_figure(run, path):
         ax.plot(_t(nav), np.degrees(nav["heading_rad"]), "b--", lw=0.8, label="estimated")
     if has(gr):
         ax.step(_t(gr), np.degrees(gr["heading_ref_rad"]), "r-", lw=0.8, where="post", label="reference")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("heading [deg]")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="t [s]", ylabel="heading [deg]", legend=True)
 
     ax = axs[1, 1]
     if has(truth):
@@ -196,10 +197,7 @@ def inspect_figure(run, path):
         ax.plot(_t(nav), nav["surge_mps"], "b--", lw=0.8, label="estimated")
     if has(gr):
         ax.step(_t(gr), gr["surge_ref_mps"], "r-", lw=0.8, where="post", label="reference")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("surge [m/s]")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="t [s]", ylabel="surge [m/s]", legend=True)
 
     ax = axs[1, 2]
     if has(gr):
@@ -258,11 +256,8 @@ def inspect_figure(run, path):
     if has(nav):
         ax.plot(_t(nav), nav["current_x_mps"], "b-", lw=0.8, label="estimated u_c")
         ax.plot(_t(nav), nav["current_y_mps"], "r-", lw=0.8, label="estimated v_c")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("current [m/s]")
-    ax.set_title("current: estimate against truth")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+    _decorate(ax, xlabel="t [s]", ylabel="current [m/s]", title="current: estimate against truth",
+              legend=True)
 
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
