@@ -103,7 +103,18 @@ def test_cli_inspect(tmp_path):
     cp = subprocess.run([sys.executable, "-m", "libdock_tools.cli", "inspect", p, "--out", str(tmp_path / "o")],
                         capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"})
     assert cp.returncode == 0, cp.stderr
-    assert f"figure: {tmp_path / 'o' / 'run.png'}" in cp.stdout and (tmp_path / "o" / "run.png").is_file()
+    png = tmp_path / "o" / "run.png"
+    assert cp.stdout.splitlines()[-1] == f"figure: {png}"
+    # the printed summary is the run's (values derived in test_inspect_synthetic_run)
+    for line in ("outcome: docked", "g +0.838", "m_l 13.40 N s", "modes: td-cross-track @ 0.0 s, td-final-align @ 20.0 s",
+                 "USBL: 30 fixes, 0 outliers drawn; error of the others median 0.50 m, max 0.50 m"):
+        assert line in cp.stdout, line
+    # the figure draws the run: the reference in red ("r-"), the estimate in blue ("b--"), the nose in
+    # green ("g-", (0, 0.5, 0)); a blank figure has none of them
+    import matplotlib.image
+    img = matplotlib.image.imread(png)[..., :3]
+    for rgb in ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.5, 0.0)):
+        assert (np.abs(img - np.asarray(rgb)).max(axis=-1) < 0.06).sum() > 200, rgb
 
 
 def test_inspect_truncated_run_log_still_works(tmp_path):

@@ -80,12 +80,40 @@ def test_report(small_sweep, tmp_path):
     assert "<td>pure-pursuit</td><td>1.000</td>" in text and "<td>pgcc</td><td>0.000</td>" in text
 
 
-def test_figures_each_written(small_sweep, tmp_path):
+def _colour(png, rgb, tol=0.06):
+    """Mask of the pixels of a PNG within tol of an RGB colour (channels in 0..1)."""
+    import matplotlib.image
+    img = matplotlib.image.imread(png)[..., :3]
+    return np.abs(img - np.asarray(rgb)).max(axis=-1) < tol
+
+
+BLACK, WHITE = (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
+
+
+def test_figures_show_what_they_draw(small_sweep, tmp_path):
+    """Each figure of the small sweep drawn as the model says (a blank or swapped plot fails):
+    the colour map is hot_r over [0, 1], so g = 1 is black and g <= 0 white (plots.CMAP)."""
     _, s = summarise_sweep(small_sweep)
     figs = plots.all_figures(s, str(tmp_path / "f"))
     assert set(figs) == {"gmap", "scores", "collision", "gbar_level1_pure-pursuit", "gbar_level1_pgcc"}
-    for f in figs.values():
-        assert os.path.getsize(f) > 5000
+    # pure-pursuit: g_bar = 1 at every current -> its 2-D map and 3-D surface are black; pgcc:
+    # g_bar = -1 -> white cells (black only in the axes and the "-1.00" labels)
+    pp, pg = figs["gbar_level1_pure-pursuit"], figs["gbar_level1_pgcc"]
+    assert _colour(pp, BLACK).mean() > 0.15
+    assert _colour(pg, BLACK).mean() < 0.03 and _colour(pg, WHITE).mean() > 0.85
+    # g over (y_e, alpha) takes every value: black (g = 1 on the alpha_o line), hot_r(0.5) = (1, 0.349, 0)
+    # in between, white where g <= 0
+    gm = figs["gmap"]
+    assert _colour(gm, BLACK).mean() > 0.003 and _colour(gm, (1.0, 0.349, 0.0)).mean() > 0.005
+    assert _colour(gm, WHITE).mean() > 0.2
+    # one level: the bars are viridis(0.15) = (0.273, 0.205, 0.502); pure-pursuit (first, score 1) has a
+    # bar of height 1 of the axis' 1.05 (hundreds of pixel rows), pgcc (score 0) none: every column
+    # with a tall run of bar pixels lies in the left half (the legend's patch is a few rows high)
+    bar = _colour(figs["scores"], (0.273, 0.205, 0.502))
+    tall = np.nonzero(bar.sum(axis=0) > 100)[0]
+    assert len(tall) > 50 and tall.max() < bar.shape[1] / 2
+    # collision: the 18 pure-pursuit runs through the throat, one point (m_l 15.4 N s, g 1) in C0 blue
+    assert _colour(figs["collision"], (0.122, 0.467, 0.706), 0.05).sum() >= 5
 
 
 def test_incomplete_sweep_is_flagged(small_sweep, tmp_path):

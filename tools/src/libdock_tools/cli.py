@@ -15,6 +15,7 @@ import warnings
 import numpy as np
 
 from .logio import LogError, LogWarning
+from .safe_write import OutputRefused
 from .sweep import SweepError
 
 EXIT_ERROR = 2
@@ -70,8 +71,8 @@ def _out(args, default_sub):
 
 def cmd_plots(args):
     from . import plots
-    _, s = _summary(args)
-    figs = plots.all_figures(s, _out(args, "plots"))
+    sw, s = _summary(args)
+    figs = plots.all_figures(s, _out(args, "plots"), sw.inputs)
     for p in figs.values():
         print(p)
     return 0
@@ -90,7 +91,7 @@ def _all_readings(sweep, summary):
 def cmd_tables(args):
     from . import tables
     sw, s = _summary(args)
-    for p in tables.write_tables(s, _out(args, "tables"), _all_readings(sw, s)):
+    for p in tables.write_tables(s, _out(args, "tables"), _all_readings(sw, s), sw.inputs):
         print(p)
     return 0
 
@@ -120,7 +121,7 @@ def cmd_inspect(args):
 
 def cmd_gmap(args):
     from . import plots
-    print(plots.gmap_figure(args.out))
+    print(plots.gmap_figure(args.out))  # the path written
     return 0
 
 
@@ -229,7 +230,8 @@ def build_parser():
     sp.add_argument("--out", metavar="DIR", help="where to write the PNG (default: beside the log)")
     sp.set_defaults(func=cmd_inspect)
     sp = sub.add_parser("gmap", help="draw g over entrance offset and heading (survey Fig. 19)")
-    sp.add_argument("--out", metavar="FILE", default="gmap.png", help="PNG path (default gmap.png)")
+    sp.add_argument("--out", metavar="FILE|DIR", default="gmap.png",
+                    help="PNG path ending in .png, or a directory to write gmap.png in (default gmap.png)")
     sp.set_defaults(func=cmd_gmap)
     sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
     sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
@@ -256,7 +258,7 @@ def main(argv=None):
         except OSError:
             pass
         return 1
-    except (LogError, SweepError) as exc:
+    except (LogError, SweepError, OutputRefused) as exc:
         print(f"dock-tools: error: {exc}", file=sys.stderr)
     except OSError as exc:
         name = f"{exc.filename}: " if exc.filename else ""

@@ -15,10 +15,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import analysis  # noqa: E402
+from . import analysis, safe_write  # noqa: E402
 from .constants import (MOUTH_RADIUS_M, MOUTH_X_M, OUTCOME_CODES, OUTCOME_NAMES, THROAT_RADIUS_M, THROAT_X_M,  # noqa: E402
                         TUBE_LENGTH_M, method_name, mode_name)
 from .logio import read_run_log  # noqa: E402
+from .plots import save_png  # noqa: E402
 
 
 def funnel_outline():
@@ -142,7 +143,8 @@ def summarise_run(run):
     return lines
 
 
-def inspect_figure(run, path):
+def draw_inspect(run):
+    """The inspect figure of a run log (returns the matplotlib figure)."""
     ch = run.channels
     truth, nav, gr = ch.get("PLANT_TRUTH"), ch.get("NAV_ESTIMATE"), ch.get("GUIDANCE_REF")
     fx, sc = ch.get("USBL_FIX"), ch.get("SECTION_CROSSING")
@@ -265,10 +267,19 @@ def inspect_figure(run, path):
               legend=True)
 
     fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return fig
+
+
+INSPECT_DPI = 90
+
+
+def inspect_figure(run, path, inputs=()):
+    """Draws the inspect figure and writes it as the PNG `path` under the write rule (the run's log
+    is an input: never replaced). Returns the absolute path."""
+    path = os.path.abspath(path)
+    with safe_write.output_dir(os.path.dirname(path), list(inputs) + [run.path]) as od:
+        od.check(os.path.basename(path))
+        return save_png(draw_inspect(run), od, os.path.basename(path), dpi=INSPECT_DPI)
 
 
 def inspect_log(log_path, out_dir=None):
@@ -277,6 +288,6 @@ def inspect_log(log_path, out_dir=None):
     if out_dir is None:
         out_dir = os.path.dirname(os.path.abspath(log_path))
     base = os.path.splitext(os.path.basename(log_path))[0]
-    png = inspect_figure(run, os.path.join(out_dir, base + ".png"))
+    png = inspect_figure(run, os.path.join(out_dir, base + ".png"), inputs=[log_path])
     lines = summarise_run(run) + list(run.index.warnings)
     return png, lines

@@ -6,6 +6,8 @@ failure (g <= 0): matplotlib's 'hot_r' over [0, 1].
 - score_summary_figure: scores per method and level (Fig. 21);
 - method_map_figure: per method and level, the 3-D view and the 2-D map of g_bar over the current
   grid (Figs. 22-27).
+Each draw_* function returns the figure; all_figures and gmap_figure write them as PNG under the
+write rule (safe_write: temporary + rename, never through a link, never over an input).
 """
 
 from __future__ import annotations
@@ -18,21 +20,26 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import analysis  # noqa: E402
+from . import analysis, safe_write  # noqa: E402
 from .constants import MOUTH_RADIUS_M, MOUTH_X_M, method_name  # noqa: E402
 
 CMAP = "hot_r"
 DPI = 110
+GMAP_NAME = "gmap.png"
 
 
-def _save(fig, path):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
+def save_png(fig, out, name, dpi=DPI):
+    """Writes `fig` as the PNG `name` of the OutputDir `out` (temporary + rename) and closes it;
+    returns the file's path."""
+    try:
+        with out.open(name, "wb") as fh:
+            fig.savefig(fh, format="png", dpi=dpi)
+    finally:
+        plt.close(fig)
+    return out.file_path(name)
 
 
-def gmap_figure(path, x_e=MOUTH_X_M, radius=MOUTH_RADIUS_M, max_heading_deg=60.0, n=241):
+def draw_gmap(x_e=MOUTH_X_M, radius=MOUTH_RADIUS_M, max_heading_deg=60.0, n=241):
     """g (eq. 46) over entrance offset y_e in [-R, R] and heading alpha, at the mouth plane x_e."""
     y = np.linspace(-radius, radius, n)
     a = np.radians(np.linspace(-max_heading_deg, max_heading_deg, n))
@@ -50,10 +57,30 @@ def gmap_figure(path, x_e=MOUTH_X_M, radius=MOUTH_RADIUS_M, max_heading_deg=60.0
     ax.legend(loc="upper right", fontsize=8)
     fig.colorbar(im, ax=ax, label="g (white: g <= 0)")
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def score_summary_figure(summary, path):
+def gmap_path(out):
+    """Where `dock-tools gmap --out OUT` writes: OUT/gmap.png for a directory (an existing one, or
+    a path ending in '/'), else OUT itself, which must end in .png (ValueError otherwise)."""
+    text = os.fspath(out)
+    if text.endswith("/") or os.path.isdir(text):
+        return os.path.join(text, GMAP_NAME)
+    if not text.lower().endswith(".png"):
+        raise ValueError(f"--out '{safe_write.quote_path(text)}': the figure is a PNG: give a path ending in .png "
+                         f"or a directory (gmap.png is written in it)")
+    return text
+
+
+def gmap_figure(out, inputs=()):
+    """Writes the g map (draw_gmap) at gmap_path(out); returns the file's absolute path."""
+    path = os.path.abspath(gmap_path(out))
+    with safe_write.output_dir(os.path.dirname(path), inputs) as od:
+        od.check(os.path.basename(path))
+        return save_png(draw_gmap(), od, os.path.basename(path))
+
+
+def draw_score_summary(summary):
     """Grouped bars: score of the mean map per method, one group per method, one bar per level;
     error bars: +- the std of the per-trial-map scores (drawn around the score of the mean map)."""
     s = summary
@@ -74,10 +101,10 @@ def score_summary_figure(summary, path):
     ax.legend(fontsize=8)
     ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def method_map_figure(summary, level_index, method_index, path):
+def draw_method_map(summary, level_index, method_index):
     """3-D view and 2-D map of g_bar over the current grid for one method and level."""
     s = summary
     gb = s.gbar[level_index, method_index]           # (NU, NV)
@@ -115,10 +142,10 @@ def method_map_figure(summary, level_index, method_index, path):
     fig.suptitle(f"{method_name(mid)}, level {lvl}: mean geometric value over the current grid "
                  f"(score {sc:.3f}, {int(s.runs[level_index, method_index])} runs)", fontsize=10)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def collision_figure(summary, path):
+def draw_collision(summary):
     """g against the momentum lost m_l (eq. 42) for the runs that crossed both sections: the
     survey tuned g's weights so that g reflects the collision analysis."""
     s = summary
@@ -139,19 +166,30 @@ def collision_figure(summary, path):
     if ok.any():
         ax.legend(fontsize=8)
     fig.tight_layout()
-    return _save(fig, path)
+    return fig
 
 
-def all_figures(summary, out_dir):
-    """Writes every figure of a summary into out_dir; returns {name: path}."""
-    os.makedirs(out_dir, exist_ok=True)
-    figs = {"gmap": gmap_figure(os.path.join(out_dir, "gmap.png")),
-            "scores": score_summary_figure(summary, os.path.join(out_dir, "scores.png")),
-            "collision": collision_figure(summary, os.path.join(out_dir, "collision.png"))}
+def _figure_plan(summary):
+    """[(figure key, PNG file name, function drawing it)] of every figure of a summary."""
+    plan = [("gmap", GMAP_NAME, draw_gmap), ("scores", "scores.png", lambda: draw_score_summary(summary)),
+            ("collision", "collision.png", lambda: draw_collision(summary))]
     for i, lvl in enumerate(summary.levels):
         for j, mid in enumerate(summary.methods):
-            if summary.runs[i, j] == 0:
-                continue
-            name = f"gbar_level{int(lvl)}_{method_name(mid)}"
-            figs[name] = method_map_figure(summary, i, j, os.path.join(out_dir, name + ".png"))
-    return figs
+            if summary.runs[i, j] > 0:
+                key = f"gbar_level{int(lvl)}_{method_name(mid)}"
+                plan.append((key, key + ".png", lambda i=i, j=j: draw_method_map(summary, i, j)))
+    return plan
+
+
+def figure_names(summary):
+    """{figure key: PNG file name} of every figure all_figures writes for a summary."""
+    return {key: name for key, name, _ in _figure_plan(summary)}
+
+
+def all_figures(summary, out, inputs=()):
+    """Writes every figure of a summary into `out` (a directory path or a safe_write.OutputDir);
+    every name is checked against the write rule before the first is written. Returns {key: path}."""
+    plan = _figure_plan(summary)
+    with safe_write.as_output_dir(out, inputs) as od:
+        od.check_all(name for _, name, _ in plan)
+        return {key: save_png(draw(), od, name) for key, name, draw in plan}

@@ -14,7 +14,7 @@ import os
 import jinja2
 import numpy as np
 
-from . import definitions, plots, tables
+from . import definitions, plots, safe_write, tables
 from .constants import MOUTH_RADIUS_M, MOUTH_X_M, THROAT_RADIUS_M, TUBE_LENGTH_M, method_name
 
 MANIFEST_SHOWN_CHARS = 4000
@@ -86,15 +86,18 @@ def render_report(sweep, summary, figures, table_files, by_reading=None):
     return _environment().get_template("report.html.j2").render(**context)
 
 
+REPORT_PAGE = "index.html"
+
+
 def write_report(sweep, summary, out_dir, by_reading=None):
-    """Writes index.html, the tables (md/csv) and every figure into out_dir. Returns index.html's path.
+    """Writes index.html, the tables (md/csv) and every figure into out_dir under the write rule
+    (safe_write; the sweep's results log and manifest are its inputs, never replaced; every name is
+    checked before the first is written). Returns index.html's path.
     by_reading: {reading: Summary} of the same runs for the sensitivity table."""
-    os.makedirs(out_dir, exist_ok=True)
-    figs = plots.all_figures(summary, out_dir)
-    tpaths = tables.write_tables(summary, out_dir, by_reading)
-    rel = {k: os.path.relpath(p, out_dir) for k, p in figs.items()}
-    html_text = render_report(sweep, summary, rel, [os.path.relpath(p, out_dir) for p in tpaths], by_reading)
-    path = os.path.join(out_dir, "index.html")
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(html_text)
-    return path
+    with safe_write.output_dir(out_dir, getattr(sweep, "inputs", ())) as od:
+        od.check_all(list(plots.figure_names(summary).values()) + tables.table_names(summary) + [REPORT_PAGE])
+        figs = plots.all_figures(summary, od)
+        tpaths = tables.write_tables(summary, od, by_reading)
+        rel = {k: os.path.relpath(p, od.path) for k, p in figs.items()}
+        html_text = render_report(sweep, summary, rel, [os.path.relpath(p, od.path) for p in tpaths], by_reading)
+        return od.write_text(REPORT_PAGE, html_text)

@@ -34,8 +34,8 @@ import os
 import secrets
 import stat
 
-__all__ = ["OutputRefused", "OutputDir", "output_dir", "write_text", "write_bytes", "open_for_write",
-           "input_identities", "quote_path"]
+__all__ = ["OutputRefused", "OutputDir", "output_dir", "as_output_dir", "write_text", "write_bytes",
+           "open_for_write", "input_identities", "quote_path"]
 
 _TMP_MARK = ".tmp-"
 _NAME_KEEP = 200  # characters of the output's name kept in its temporary's name (NAME_MAX is 255)
@@ -226,6 +226,14 @@ def _open_directory(path, create):
 def output_dir(path, inputs=(), create=True):
     """An OutputDir for `path` (created with its parents when missing unless create=False)."""
     return OutputDir(path, inputs, create)
+
+
+def as_output_dir(out, inputs=()):
+    """A context manager giving an OutputDir: `out` itself when it is one (left open: its owner
+    closes it), else output_dir(out, inputs), closed on exit. For writers that take either."""
+    if isinstance(out, OutputDir):
+        return contextlib.nullcontext(out)
+    return output_dir(out, inputs)
 
 
 def _split(path):

@@ -30,6 +30,7 @@ class Sweep:
     manifest: dict
     results: np.ndarray
     warnings: list = field(default_factory=list)
+    inputs: list = field(default_factory=list)   # the files read (results log, manifest): never written
 
 
 def _find_results(path):
@@ -186,7 +187,7 @@ def load_sweep(path) -> Sweep:
             notes.append(str(w.message))
         else:
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return Sweep(sweep_dir, manifest, results, notes)
+    return Sweep(sweep_dir, manifest, results, notes, [rpath, os.path.join(sweep_dir, "manifest.json")])
 
 
 # --- the manifest's description of the study --------------------------------------------------

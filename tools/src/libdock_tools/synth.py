@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 
 import lcm
 import numpy as np
 
+from . import safe_write
 from ._lcm.dock import run_result_t
 from .constants import (CURRENT_VALUES_MPS, LEVELS, METHOD_NAMES, MOUTH_RADIUS_M, MOUTH_X_M,
                         OUTCOME_NAMES, THROAT_X_M, TRIALS_PER_CURRENT)
@@ -53,8 +55,18 @@ def synth_runs(levels=LEVELS, methods=tuple(METHOD_NAMES), currents=CURRENT_VALU
     return cols
 
 
+def results_log_bytes(cols):
+    """The bytes of a results log of the columns (write_results_log into a private directory)."""
+    with tempfile.TemporaryDirectory(prefix="dock-synth-") as tmp:
+        path = os.path.join(tmp, "results.lcmlog")
+        write_results_log(path, cols)
+        with open(path, "rb") as fh:
+            return fh.read()
+
+
 def write_results_log(path, cols):
-    """Writes the columns as RUN_RESULT events (one per run) with lcm.EventLog."""
+    """Writes the columns as RUN_RESULT events (one per run) with lcm.EventLog, which opens `path`
+    by name and truncates it: give it a path in a directory of your own (results_log_bytes)."""
     n = len(cols["level"])
     log = lcm.EventLog(os.fspath(path), "w", overwrite=True)
     names = list(cols)
@@ -74,11 +86,32 @@ def write_results_log(path, cols):
     return n
 
 
+SWEEP_FILES = ("manifest.json", "results.lcmlog")
+
+
+def _refuse_real_sweep(od):
+    """A directory already holding a sweep that is not synthetic (its manifest lacks
+    "synthetic": true, or a results log has no manifest) is not written over."""
+    have = [n for n in SWEEP_FILES if os.path.lexists(od.file_path(n))]
+    if not have:
+        return
+    manifest = None
+    try:
+        with open(od.file_path("manifest.json"), "rb") as fh:
+            manifest = json.loads(fh.read(1 << 20))
+    except (OSError, ValueError):
+        pass
+    if not (isinstance(manifest, dict) and manifest.get("synthetic") is True):
+        raise safe_write.OutputRefused(od.file_path(have[0]), "a sweep's file that is not synthetic: the synthetic "
+                                       "sweep is written only into a new directory or over a synthetic one")
+
+
 def write_sweep_dir(out_dir, seed=12345, **kw):
-    """A synthetic sweep directory (manifest.json + results.lcmlog). Returns the run count."""
-    os.makedirs(out_dir, exist_ok=True)
+    """A synthetic sweep directory (manifest.json + results.lcmlog), written under the write rule
+    into a new directory or over an earlier synthetic sweep (never over a real one). Returns the
+    run count."""
     cols = synth_runs(seed=seed, **kw)
-    n = write_results_log(os.path.join(out_dir, "results.lcmlog"), cols)
+    n = len(cols["level"])
     cur = [float(c) for c in kw.get("currents", CURRENT_VALUES_MPS)]
     methods = [int(m) for m in kw.get("methods", METHOD_NAMES)]
     levels = [int(x) for x in kw.get("levels", LEVELS)]
@@ -92,6 +125,9 @@ def write_sweep_dir(out_dir, seed=12345, **kw):
         "run_count": len(levels) * len(methods) * len(cur) ** 2 * trials,
         "results_log": "results.lcmlog", "results_channel": "RUN_RESULT",
     }
-    with open(os.path.join(out_dir, "manifest.json"), "w", encoding="utf-8") as fh:
-        json.dump(manifest, fh, indent=2)
+    with safe_write.output_dir(out_dir) as od:
+        _refuse_real_sweep(od)
+        od.check_all(SWEEP_FILES)
+        od.write_bytes("results.lcmlog", results_log_bytes(cols))
+        od.write_text("manifest.json", json.dumps(manifest, indent=2))
     return n

@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 
 import numpy as np
 
-from . import definitions
+from . import definitions, safe_write
 from .analysis import READINGS
 from .constants import method_name
 
@@ -138,31 +137,33 @@ def csv_table(summary, level_index):
     return buf.getvalue()
 
 
-def write_tables(summary, out_dir, by_reading=None):
+def table_names(summary):
+    """The file names write_tables writes for a summary."""
+    return [f"scores_level{int(lvl)}.{ext}" for lvl in summary.levels for ext in ("md", "csv")] + ["scores.md"]
+
+
+def write_tables(summary, out, by_reading=None, inputs=()):
     """Writes scores_level<N>.md / .csv per level, and scores.md with all levels, the Level 2 minus
-    Level 1 table and (when by_reading is given) the sensitivity table. Returns the paths."""
-    os.makedirs(out_dir, exist_ok=True)
+    Level 1 table and (when by_reading is given) the sensitivity table, into `out` (a directory
+    path or a safe_write.OutputDir; every name checked before the first is written). inputs: the
+    files the tables were computed from (never replaced). Returns the paths."""
     paths = []
     defs = definitions_text(summary) + "\n\n" + g_rule_text(summary) + "\n"
     allmd = ["# Scores per level", ""]
-    for i, lvl in enumerate(summary.levels):
-        md = markdown_table(summary, i, with_definition=False)
-        for ext, text in (("md", md + "\n" + defs), ("csv", csv_table(summary, i))):
-            p = os.path.join(out_dir, f"scores_level{int(lvl)}.{ext}")
-            with open(p, "w", encoding="utf-8") as fh:
-                fh.write(text)
-            paths.append(p)
-        allmd += [md]
-    delta = markdown_delta(summary)
-    if delta:
-        allmd += [delta]
-    if by_reading:
-        allmd += [markdown_sensitivity(by_reading)]
-    allmd += [defs]
-    if summary.notes:
-        allmd += ["Notes:", ""] + [f"- {n}" for n in summary.notes] + [""]
-    p = os.path.join(out_dir, "scores.md")
-    with open(p, "w", encoding="utf-8") as fh:
-        fh.write("\n".join(allmd))
-    paths.append(p)
+    with safe_write.as_output_dir(out, inputs) as od:
+        od.check_all(table_names(summary))
+        for i, lvl in enumerate(summary.levels):
+            md = markdown_table(summary, i, with_definition=False)
+            for ext, text in (("md", md + "\n" + defs), ("csv", csv_table(summary, i))):
+                paths.append(od.write_text(f"scores_level{int(lvl)}.{ext}", text))
+            allmd += [md]
+        delta = markdown_delta(summary)
+        if delta:
+            allmd += [delta]
+        if by_reading:
+            allmd += [markdown_sensitivity(by_reading)]
+        allmd += [defs]
+        if summary.notes:
+            allmd += ["Notes:", ""] + [f"- {n}" for n in summary.notes] + [""]
+        paths.append(od.write_text("scores.md", "\n".join(allmd)))
     return paths
