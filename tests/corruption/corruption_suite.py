@@ -9,7 +9,13 @@ does", "Reading back"):
   results.lcmlog.damaged-<n> file, and the events both readers accepted are still in the log;
 - after the resume the result set equals the uninterrupted sweep's (wall time ignored), except for
   runs whose damage left a valid-looking event (a flipped bit inside a number: no checksum), which
-  both readers keep; those are counted and reported, and may only come from payload bit flips.
+  both readers keep; those are counted and reported, and may only come from payload bit flips;
+- every payload bit flip gives what the contract says it must: the suite decodes the flipped event
+  itself (the layout of lcmtypes/run_result_t.lcm, read here with struct) and applies the rules of
+  docs/sweep.md ("Reading back") written out below, so that it knows before the run whether the
+  event must be dropped (and its run redone), kept unchanged (a bit of the strings' terminating
+  NUL, or of the wall time), kept with exactly the flipped value, or kept as another run of the
+  request; the readers must do exactly that.
 
     corruption_suite.py DOCK_SWEEP WORKDIR [--quick]
 
@@ -20,6 +26,7 @@ Run with the venv's Python (libdock_tools and the generated dock types importabl
 from __future__ import annotations
 
 import json
+import math
 import os
 import random
 import re
@@ -39,6 +46,127 @@ SYNC = struct.pack(">I", 0xEDA1DA01)
 REQUEST = ["--levels", "1,3", "--methods", "pgcc,touchdown", "--grid-u", "-0.1,0.1", "--grid-v", "-0.2,0,0.2",
            "--trials", "2", "--start", "-40,0,0", "--jobs", "2", "--quiet"]
 TOTAL = 2 * 2 * 2 * 3 * 2  # levels x methods x grid x trials = 48
+
+
+# --- the suite's own reading of a run_result_t (independent of the readers under test) --------------
+_LCM = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "lcmtypes", "run_result_t.lcm")
+_FORMATS = {"int8_t": ">b", "int16_t": ">h", "int32_t": ">i", "int64_t": ">q", "double": ">d"}
+
+
+def result_layout():
+    """[(field, type)] of dock.run_result_t in wire order, from the .lcm file."""
+    text = re.sub(r"//[^\n]*", "", open(_LCM).read())
+    body = text[text.index("{") + 1:text.rindex("}")]
+    return [(name, typ) for typ, name in re.findall(r"(\w+)\s+(\w+)\s*;", body)]
+
+
+LAYOUT = result_layout()
+
+
+def parse_payload(p):
+    """{field: value} and {field: (first byte, end)} of an encoded run_result_t (after its 8-byte
+    fingerprint); strings as raw bytes (their terminating NUL not part of the value). None when the
+    bytes do not hold exactly one."""
+    vals, spans, pos = {}, {}, 8
+    try:
+        for name, typ in LAYOUT:
+            if typ == "string":
+                (n,) = struct.unpack_from(">i", p, pos)
+                if n < 1 or pos + 4 + n > len(p):
+                    return None, None
+                vals[name], spans[name] = p[pos + 4:pos + 4 + n - 1], (pos, pos + 4 + n)
+                pos += 4 + n
+            else:
+                fmt = _FORMATS[typ]
+                (vals[name],) = struct.unpack_from(fmt, p, pos)
+                spans[name] = (pos, pos + struct.calcsize(fmt))
+                pos += struct.calcsize(fmt)
+    except struct.error:
+        return None, None
+    return (vals, spans) if pos == len(p) else (None, None)
+
+
+METHODS = {1: b"pure-pursuit", 2: b"pgcc", 3: b"cross-track", 4: b"fuzzy", 5: b"touchdown", 6: b"sideslip",
+           7: b"sliding-path"}
+OUTCOMES = {0: b"docked", 1: b"missed", 2: b"timeout", 3: b"stuck", 4: b"diverged", 5: b"guidance_fault"}
+
+
+def contract_valid(v, m):
+    """docs/sweep.md, "Reading back", rule 1, on parsed values v with the manifest m: '' or the rule broken."""
+    mouth = [f for f, _ in LAYOUT if f.startswith("mouth_") and f != "mouth_crossed"]
+    throat = [f for f, _ in LAYOUT if f.startswith("throat_") and f != "throat_crossed"]
+    doubles = [f for f, t in LAYOUT if t == "double"]
+    if v["schema_version"] != 2 or v["level"] not in (1, 2, 3) or METHODS.get(v["method_id"]) != v["method"]:
+        return "identity"
+    if OUTCOMES.get(v["outcome"]) != v["outcome_name"]:
+        return "outcome"
+    if v["mouth_crossed"] not in (0, 1) or v["throat_crossed"] not in (0, 1):
+        return "flags"
+    if (v["outcome"] == 0 and not (v["mouth_crossed"] and v["throat_crossed"])) or \
+            (v["throat_crossed"] and not v["mouth_crossed"]):
+        return "crossings"
+    if not all(math.isfinite(v[f]) for f in doubles):
+        return "not finite"
+    if (not v["mouth_crossed"] and any(v[f] != 0 for f in mouth)) or \
+            (not v["throat_crossed"] and any(v[f] != 0 for f in throat)):
+        return "section not crossed with values"
+    if v["trial"] < 0 or v["current_index"] < -1 or v["contact_steps"] < 0:
+        return "counts"
+    if abs(v["current_x_mps"]) > 5 or abs(v["current_y_mps"]) > 5 or abs(v["start_x_m"]) > 5000.5 or \
+            abs(v["start_y_m"]) > 5000.5 or not 0 < v["dock_speed_mps"] <= 1.5 or \
+            not 0 < v["time_limit_s"] <= 36000 or v["sim_time_s"] < 0 or not v["vehicle_mass_kg"] > 0 or \
+            v["wall_time_s"] < 0:
+        return "range"
+    estimate = b"truth" if v["level"] == 1 else m["station_estimate"].encode()
+    if v["station_estimate"] != estimate:
+        return "station estimate"
+    u, w = m["currents_u_mps"], m["currents_v_mps"]
+    if v["level"] not in m["levels"] or v["method_id"] not in m["method_ids"] or \
+            not 0 <= v["current_index"] < len(u) * len(w) or not 0 <= v["trial"] < m["trials"]:
+        return "not a run of the request"
+    cu, cv = u[v["current_index"] // len(w)], w[v["current_index"] % len(w)]
+    if abs(cu - v["current_x_mps"]) > 1e-9 or abs(cv - v["current_y_mps"]) > 1e-9:
+        return "current"
+    st = m["start"]
+    dp, dh = (0.5 + 1e-9, math.pi / 180 + 1e-12) if v["level"] == 1 else (1e-9, 1e-12)
+    dpsi = math.atan2(math.sin(v["start_heading_rad"] - st["heading_rad"]), math.cos(v["start_heading_rad"] -
+                                                                                       st["heading_rad"]))
+    if abs(v["start_x_m"] - st["x_m"]) > dp or abs(v["start_y_m"] - st["y_m"]) > dp or abs(dpsi) > dh:
+        return "start"
+    prefix = METHODS[v["method_id"]].decode() + "."
+    if v["law_settings"] != ";".join(x for x in m["law_settings"] if x.startswith(prefix)).encode():
+        return "law settings"
+    return ""
+
+
+def expected_flip(payload, at, bit, manifest):
+    """What a bit flip at byte `at` of an event's payload must give: ('dropped', why),
+    ('same', field), ('changed', field) or ('other-run', identity)."""
+    if at < 8:
+        return "dropped", "fingerprint"
+    ref, spans = parse_payload(payload)
+    field = next(f for f, (a, b) in spans.items() if a <= at < b)
+    typ = dict(LAYOUT)[field]
+    flipped = bytearray(payload)
+    flipped[at] ^= 1 << bit
+    if typ == "string":
+        a, b = spans[field]
+        if at < a + 4:
+            return "dropped", f"{field}: length"        # the rest no longer decodes to the event's length
+        if at == b - 1:
+            return "same", f"{field}: terminating NUL"   # the decoders take the bytes before it
+    v, _ = parse_payload(bytes(flipped))
+    if v is None:
+        return "dropped", f"{field}: does not decode"
+    why = contract_valid(v, manifest)
+    if why:
+        return "dropped", f"{field}: {why}"
+    ident = lambda x: (x["level"], x["method_id"], x["current_index"], x["trial"])  # noqa: E731
+    if ident(v) != ident(ref):
+        return "other-run", ident(v)
+    if field == "wall_time_s":
+        return "same", field                             # the only field results are compared without
+    return "changed", field
 
 
 def frames(data):
@@ -92,6 +220,7 @@ class Suite:
         self.bin, self.work = sweep_bin, work
         self.cases = []
         self.results = {"agree": 0, "refused": 0, "resumed": 0, "undetected_flips": 0}
+        self.flip_kinds = {}
         shutil.rmtree(work, ignore_errors=True)
         os.makedirs(work)
         self.ref = os.path.join(work, "ref")
@@ -134,7 +263,7 @@ class Suite:
         return self.ref_bytes[:off] + event("RUN_RESULT", r.encode(), i) + self.ref_bytes[off + n:]
 
     # -- one case -------------------------------------------------------------------------------
-    def run_case(self, name, kind, log=None, manifest=None, setup=None):
+    def run_case(self, name, kind, log=None, manifest=None, setup=None, flip=None):
         d = os.path.join(self.work, "case")
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
@@ -158,6 +287,25 @@ class Suite:
             accepted, why = [], str(exc)
         except (LogError, SweepError) as exc:
             tools_refused, why = True, str(exc)
+
+        # what a payload bit flip must give, known before the readers' verdict is looked at
+        want = None
+        if flip is not None:
+            i, at, bit = flip
+            want = expected_flip(self.payload(i), at, bit, json.loads(self.ref_manifest))
+            self.flip_kinds[want[0]] = self.flip_kinds.get(want[0], 0) + 1
+            ref_keys = [k for k in keys_in_order(self.ref_bytes, len(self.ev))]
+            if want[0] == "dropped":
+                must = ref_keys[:i] + ref_keys[i + 1:]
+            elif want[0] == "other-run":
+                must = ref_keys[:i] + [want[1]] + ref_keys[i + 1:]
+            else:
+                must = ref_keys
+            if want[0] == "dropped" and i == 0:   # rule 3: a log whose first event is not valid is refused
+                if not tools_refused:
+                    self.fail(name, f"the flip must give {want} and the log be refused; the tools accept it", None, why)
+            elif accepted != must:
+                self.fail(name, f"the flip must give {want}, the tools accept {accepted}", None, why)
 
         # the sweep
         cp = self.sweep(d)
@@ -194,6 +342,18 @@ class Suite:
             if kind != "payload-flip":
                 fail(f"results differ from the uninterrupted sweep for {differ}")
             self.results["undetected_flips"] += 1
+        if want is not None:
+            flipped_key = keys_in_order(self.ref_bytes, len(self.ev))[flip[0]]
+            if want[0] in ("dropped", "same", "other-run") and differ:
+                fail(f"the flip must give {want}, but the resumed results differ for {differ}")
+            if want[0] == "changed":   # kept, with exactly the flipped value (a number: strings are names)
+                flipped = bytearray(self.payload(flip[0]))
+                flipped[flip[1]] ^= 1 << flip[2]
+                value = parse_payload(bytes(flipped))[0][want[1]]
+                kept = getattr(dock.run_result_t.decode(got[flipped_key]), want[1])
+                if differ != [flipped_key] or kept != value:
+                    fail(f"the flip must give {want[1]} = {value!r} in run {flipped_key}: the resumed sweep has "
+                         f"{kept!r}, results differ for {differ}")
         # the tools read the resumed sweep whole
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", LogWarning)
@@ -204,7 +364,8 @@ class Suite:
         self.results["agree"] += 1
 
     def fail(self, name, msg, cp, why):
-        print(f"FAIL {name}: {msg}\n  sweep stderr: {cp.stderr.strip()}\n  tools: {why}", file=sys.stderr)
+        sweep = cp.stderr.strip() if cp is not None else "(not run yet)"
+        print(f"FAIL {name}: {msg}\n  sweep stderr: {sweep}\n  tools: {why}", file=sys.stderr)
         sys.exit(1)
 
     def case(self, name, kind, **kw):
@@ -236,8 +397,10 @@ class Suite:
             off, n = ev[i]
             pos = off + 38 + rnd.randrange(n - 38)
             data = bytearray(ref)
-            data[pos] ^= 1 << rnd.randrange(8)
-            self.case(f"flip-payload-ev{i}-at{pos}", "payload-flip", log=bytes(data))
+            bit = rnd.randrange(8)
+            data[pos] ^= 1 << bit
+            self.case(f"flip-payload-ev{i}-at{pos}-bit{bit}", "payload-flip", log=bytes(data),
+                      flip=(i, pos - off - 38, bit))
         # foreign logs
         self.case("foreign-sweep-log", "foreign", log=self.other_bytes)
         self.case("run-log", "foreign", log=self.run_log)
@@ -324,6 +487,8 @@ class Suite:
               f"changed, {self.results['resumed']} resumed to the uninterrupted result set")
         print(f"  payload bit flips left undetected (a valid-looking value, no checksum; kept by both readers): "
               f"{self.results['undetected_flips']}")
+        print(f"  payload bit flips, each as the contract says: "
+              f"{', '.join(f'{k} {v}' for k, v in sorted(self.flip_kinds.items()))}")
         print(f"{len(self.cases)} passed, 0 failed")
 
 
