@@ -8,7 +8,23 @@
 #                 twice, a running cluster, a host with another build, a scheduler that does not
 #                 answer, refusals, the network rule, SIGINT
 #   dask.resume   each program resumes the other's killed sweep (torn tail included)
+# Without the module or dock-sweep (LIBDOCK_BUILD_PYTHON / LIBDOCK_BUILD_SIL off) the suites cannot
+# run: one test is registered that fails and says why, so that such a build is not green with the
+# distributed sweep untested.
 if(NOT TARGET libdock_sweep OR NOT TARGET dock-sweep)
+  set(_missing "")
+  if(NOT TARGET libdock_sweep)
+    list(APPEND _missing "the libdock_sweep module (LIBDOCK_BUILD_PYTHON=ON)")
+  endif()
+  if(NOT TARGET dock-sweep)
+    list(APPEND _missing "dock-sweep (LIBDOCK_BUILD_SIL=ON)")
+  endif()
+  string(JOIN " and " _missing ${_missing})
+  set(_why "the Dask sweep's suites (tests/dask) need ${_missing}, which this build does not make")
+  message(WARNING "libdock: ${_why}; ctest's dask.not_built fails")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_built.cmake" "message(FATAL_ERROR \"${_why}\")\n")
+  add_test(NAME dask.not_built COMMAND "${CMAKE_COMMAND}" -P "${CMAKE_CURRENT_BINARY_DIR}/not_built.cmake")
+  set_tests_properties(dask.not_built PROPERTIES LABELS "python;dask")
   return()
 endif()
 # A second build of the module whose runs are the fake ones of the sweep tests: the workers of a
