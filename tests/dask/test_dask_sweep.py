@@ -218,7 +218,7 @@ def test_scheduler_that_does_not_answer_is_an_error_in_bounded_time(tmp_path):
     (["--trials", "1", "--scheduler", "10.0.0.1"], "--scheduler: '10.0.0.1' is not 'local' or PROTOCOL://HOST:PORT"),
     (["--trials", "1", "--scheduler", "tcp://127.0.0.1:1", "--jobs", "2"], "--jobs: sets the worker processes"),
     (["--trials", "1", "--log-run", "1:pgcc:0:0"], "--log-failures / --log-run: per-run event logs"),
-    (["--trials", "1", "--batch-size", "0"], "--batch-size: must be at least 1"),
+    (["--trials", "1", "--batch-size", "0"], "--batch-size: '0' is not an integer in 1..1000000"),
 ])
 def test_usage_errors(tmp_path, args, message):
     out = tmp_path / "never"
@@ -277,5 +277,126 @@ def test_sigint_lets_the_runs_in_progress_finish(reference, tmp_path):
     got = load_results(out / "results.lcmlog")           # whole events only
     assert 0 < n == len(got) < TOTAL
     r = run(driver_cmd(out, *REQUEST, "--quiet"))
+    assert r.returncode == 0, r.stderr
+    assert load_results(out / "results.lcmlog") == ref
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--worker-wait", "nan"], "--worker-wait: 'nan' is not a number of seconds in (0, 604800]"),
+    (["--worker-wait", "-1"], "--worker-wait: '-1' is not a number of seconds in (0, 604800]"),
+    (["--worker-wait", "inf"], "--worker-wait: 'inf' is not a number of seconds in (0, 604800]"),
+    (["--connect-timeout", "inf"], "--connect-timeout: 'inf' is not a number of seconds in (0, 3600]"),
+    (["--connect-timeout", "-5"], "--connect-timeout: '-5' is not a number of seconds in (0, 3600]"),
+    (["--connect-timeout", "nan"], "--connect-timeout: 'nan' is not a number of seconds in (0, 3600]"),
+    (["--connect-timeout", "0"], "--connect-timeout: '0' is not a number of seconds in (0, 3600]"),
+    (["--connect-timeout", "x" * 100000], "--connect-timeout: '" + "x" * 64 + "... (100000 characters)' is not a"),
+    (["--batch-size", "1e9"], "--batch-size: '1e9' is not an integer in 1..1000000"),
+    (["--scheduler", "inproc://127.0.0.1/1/2:8786"], "--scheduler: 'inproc://127.0.0.1/1/2:8786': protocol 'inproc' is not"),
+    (["--scheduler", "tcp://h:1", "--dashboard"], "--dashboard: serves the local cluster's dashboard"),
+    (["--dashboard", "nonsense"], "--dashboard: 'nonsense' is not HOST:PORT"),
+])
+def test_driver_option_values_are_refused_by_name(tmp_path, args, message):
+    """Each used to hang (nan), be accepted (-1), or fail later without naming the option (inf:
+    OverflowError; -5: "could not convert string to float: '1-5.0'", exit 4; inproc: "not enough
+    values to unpack")."""
+    out = tmp_path / "never"
+    t0 = time.monotonic()
+    r = run(driver_cmd(out, "--trials", "1", *args), timeout=60)
+    assert r.returncode == 2, r.stderr
+    first = r.stderr.splitlines()[0]
+    assert first.startswith(f"dock-tools sweep: {message}"), r.stderr
+    assert len(first) < 300 and "Traceback" not in r.stderr
+    assert not out.exists() and time.monotonic() - t0 < 30
+
+
+def test_dashboard_without_bokeh_is_refused(tmp_path):
+    """It ran the sweep without the dashboard it was asked for, saying nothing."""
+    import importlib.util
+    if importlib.util.find_spec("bokeh") is not None:
+        pytest.skip("bokeh is installed here: the dashboard can be served")
+    out = tmp_path / "never"
+    r = run(driver_cmd(out, "--trials", "1", "--dashboard"), timeout=60)
+    assert r.returncode == 2 and "--dashboard: Dask's dashboard needs the bokeh package" in r.stderr, r.stderr
+    assert not out.exists()
+
+
+def test_scheduler_file_missing_garbage_or_not_a_schedulers(tmp_path):
+    """A missing file: waited for --connect-timeout, then named (it blamed the handshake); garbage or
+    {} named as not a scheduler file (it said "AssertionError: ")."""
+    out = tmp_path / "never"
+    t0 = time.monotonic()
+    r = run(driver_cmd(out, *SMALL, "--scheduler-file", str(tmp_path / "absent.json"), "--connect-timeout", "2"),
+            timeout=60)
+    took = time.monotonic() - t0
+    assert r.returncode == 4 and f"--scheduler-file {tmp_path / 'absent.json'}: no such file after 2 s" in r.stderr, \
+        r.stderr
+    assert "handshake" not in r.stderr and 2 <= took < 30
+    for name, text, why in (("garbage.json", "garbage\n", "not JSON"), ("empty.json", "{}", 'no "address"'),
+                            ("list.json", "[1]", 'no "address"'),
+                            ("inproc.json", '{"address": "inproc://10.0.0.1/7/1"}', "its address")):
+        (tmp_path / name).write_text(text)
+        r = run(driver_cmd(out, *SMALL, "--scheduler-file", str(tmp_path / name)), timeout=60)
+        assert r.returncode == 2, r.stderr
+        assert f"--scheduler-file {tmp_path / name}: " in r.stderr and why in r.stderr, r.stderr
+        assert "AssertionError" not in r.stderr and "Traceback" not in r.stderr
+    assert not out.exists()
+
+
+@needs_dock_sweep
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_signal_during_start_up_stops_the_sweep(reference, tmp_path, signum):
+    """A signal while the driver starts (Python's imports, the directory read back, the local cluster
+    spawning its workers) stops the sweep before or soon after its first runs, exit 1, with the
+    message; before, a SIGINT 0.7-1.0 s in was lost (the sweep ran to its end, exit 0) and a SIGTERM
+    killed the driver silently (exit 143)."""
+    _, ref = reference
+    for delay in (0.3, 0.7, 1.0):
+        out = tmp_path / f"sig-{delay}"
+        # 189 runs at 50 ms each on 2 workers: about 5 s after the cluster started
+        proc = start(driver_cmd(out, *REQUEST, "--throttle-ms", "50"))
+        time.sleep(delay)
+        proc.send_signal(signum)
+        try:
+            err = proc.communicate(timeout=120)[1]
+        finally:
+            if proc.poll() is None:
+                kill_session(proc)
+        assert proc.returncode == 1, (delay, proc.returncode, err)
+        assert "(interrupted)" in err or "dock-tools sweep: interrupted" in err, (delay, err)
+        assert "Traceback" not in err
+        got = load_results(out / "results.lcmlog") if (out / "results.lcmlog").exists() else {}
+        assert len(got) < TOTAL and all(ref[k] == v for k, v in got.items()), delay
+    r = run(driver_cmd(out, *REQUEST, "--quiet"))       # the same command resumes it
+    assert r.returncode == 0, r.stderr
+    assert load_results(out / "results.lcmlog") == ref
+
+
+@needs_dock_sweep
+def test_scheduler_killed_mid_sweep_is_one_line_and_its_own_code(reference, cluster_factory, tmp_path):
+    """The scheduler of a running cluster killed while the sweep runs: it printed a 30-line Dask
+    traceback and "unexpected FuturesCancelledError", exit 2. Now: no Dask log line, the loss named
+    with the scheduler's address, exit 5; what was written is whole and dock-sweep resumes it."""
+    _, ref = reference
+    sfile, procs = cluster_factory()
+    address = json.loads(sfile.read_text())["address"]
+    out = tmp_path / "dask"
+    proc = start(driver_cmd(out, *REQUEST, "--scheduler-file", str(sfile), "--throttle-ms", "20",
+                            "--connect-timeout", "3"))
+    try:
+        assert wait_for_events(out / "results.lcmlog", proc), "the sweep ended before its first results"
+        os.killpg(procs[0].pid, signal.SIGKILL)          # the scheduler
+        err = proc.communicate(timeout=120)[1]
+    finally:
+        if proc.poll() is None:
+            kill_session(proc)
+    assert proc.returncode == 5, err
+    lines = err.strip().splitlines()
+    assert all(x.startswith("dock-tools sweep: ") for x in lines), err    # no Dask log lines, no traceback
+    assert re.search(rf"^dock-tools sweep: error: lost the Dask scheduler at {re.escape(address)} \(no answer for "
+                     rf"\d+ s\); the \d+ runs written are kept, \d+ not done: run the same command again to resume$",
+                     err, re.M), err
+    got = load_results(out / "results.lcmlog")
+    assert 0 < len(got) < TOTAL and all(ref[k] == v for k, v in got.items())
+    r = run(dock_sweep_cmd(out, *REQUEST, "--quiet"))
     assert r.returncode == 0, r.stderr
     assert load_results(out / "results.lcmlog") == ref

@@ -12,12 +12,6 @@ import os
 import sys
 import warnings
 
-import numpy as np
-
-from .logio import LogError, LogWarning
-from .safe_write import OutputRefused
-from .sweep import SweepError
-
 EXIT_ERROR = 2
 
 
@@ -34,6 +28,8 @@ def _summary(args):
 
 
 def cmd_score(args):
+    import numpy as np
+
     from . import tables
     _, s = _summary(args)
     if args.json:
@@ -160,7 +156,7 @@ def _sweep_parser(sub):
     desc = ("run (or resume) dock-sweep's sweep on a Dask cluster: the same request options and results "
             "directory as dock-sweep (either program resumes the other's); docs/distributed.md. Exit codes: "
             "dock-sweep's (0 done, 1 run error / interrupted, 2 usage, 3 directory refused or I/O), 4 the "
-            "cluster did not answer or start.")
+            "cluster did not answer or start, 5 the scheduler was lost during the sweep.")
     sp = sub.add_parser("sweep", help="run a sweep on a Dask cluster (dock-sweep's options)", description=desc,
                         add_help=False, allow_abbrev=False,
                         usage="dock-tools sweep [--scheduler local|tcp://HOST:PORT] [driver options] --out DIR "
@@ -171,17 +167,20 @@ def _sweep_parser(sub):
                          "core (--jobs N sets the count); or the address of a running scheduler")
     sp.add_argument("--scheduler-file", metavar="FILE",
                     help="a running scheduler's file (dask scheduler --scheduler-file FILE), instead of --scheduler")
-    sp.add_argument("--batch-size", type=int, metavar="N",
-                    help=f"most runs per task (default {ds.MAX_BATCH}; smaller batches near the end)")
-    sp.add_argument("--connect-timeout", type=float, default=ds.DEFAULT_CONNECT_TIMEOUT_S, metavar="S",
-                    help=f"seconds to wait for a running scheduler to answer (default {ds.DEFAULT_CONNECT_TIMEOUT_S:g})")
-    sp.add_argument("--worker-wait", type=float, default=ds.DEFAULT_WORKER_WAIT_S, metavar="S",
-                    help="stop when the cluster has had no worker for S seconds "
+    sp.add_argument("--batch-size", metavar="N",
+                    help=f"most runs per task, 1..{ds.MAX_BATCH_SIZE} (default {ds.MAX_BATCH}; smaller batches "
+                         f"near the end)")
+    sp.add_argument("--connect-timeout", default=str(ds.DEFAULT_CONNECT_TIMEOUT_S), metavar="S",
+                    help=f"seconds, in (0, {ds.MAX_CONNECT_TIMEOUT_S:g}], for a running scheduler to answer, for a "
+                         f"scheduler file to appear and for a lost scheduler to come back "
+                         f"(default {ds.DEFAULT_CONNECT_TIMEOUT_S:g})")
+    sp.add_argument("--worker-wait", default=str(ds.DEFAULT_WORKER_WAIT_S), metavar="S",
+                    help=f"stop when the cluster has had no worker for S seconds, in (0, {ds.MAX_WORKER_WAIT_S:g}] "
                          f"(default {ds.DEFAULT_WORKER_WAIT_S:g})")
     sp.add_argument("--dashboard", nargs="?", const="127.0.0.1:8787", metavar="HOST:PORT",
-                    help="--scheduler local: serve Dask's dashboard (needs bokeh; default off; "
+                    help="--scheduler local: serve Dask's dashboard (needs bokeh, refused without it; default off; "
                          "127.0.0.1:8787 when no address is given)")
-    sp.add_argument("--dask-logs", action="store_true",
+    sp.add_argument("--dask-logs", "--verbose", action="store_true", dest="dask_logs",
                     help="let Dask's own warnings and errors through (default: the driver's messages only)")
     sp.set_defaults(func=cmd_sweep, sweep_args=[])
     return sp
@@ -242,21 +241,32 @@ def build_parser():
     return p
 
 
+def _sweep_only_parser():
+    """The parser of `dock-tools sweep` alone: the sweep starts without the scoring modules' imports
+    (numpy, LCM), so that its signal handling is in place a few tens of milliseconds after start."""
+    p = argparse.ArgumentParser(prog="dock-tools")
+    _sweep_parser(p.add_subparsers(dest="command", required=True, metavar="COMMAND"))
+    return p
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["sweep"]:
+        return _main_sweep(argv)
+    from .logio import LogError, LogWarning
+    from .safe_write import OutputRefused
+    from .sweep import SweepError
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
-    if args.func is cmd_sweep:
-        args.sweep_args = extra  # dock-sweep's options, parsed by its own code
-    elif extra:
+    if args.func is cmd_sweep:  # an abbreviation or an option before the command: the slow path
+        return _main_sweep(argv)
+    if extra:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     warnings.simplefilter("ignore", LogWarning)  # the readers' warnings are printed as notes
     try:
         return args.func(args)
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
+        _quiet_stdout()
         return 1
     except (LogError, SweepError, OutputRefused) as exc:
         print(f"dock-tools: error: {exc}", file=sys.stderr)
@@ -271,11 +281,39 @@ def main(argv=None):
         print(f"dock-tools: error: {_input_of(args)}: input too large or too deeply nested "
               f"({type(exc).__name__})", file=sys.stderr)
     except Exception as exc:  # noqa: BLE001 - the promise is one line, never a traceback
-        if os.environ.get("DOCK_TOOLS_TRACEBACK"):
-            raise
-        print(f"dock-tools: error: {_input_of(args)}: unexpected {type(exc).__name__}: {_one_line(exc)} "
-              f"(DOCK_TOOLS_TRACEBACK=1 shows where)", file=sys.stderr)
+        _unexpected(exc, _input_of(args))
     return EXIT_ERROR
+
+
+def _main_sweep(argv):
+    """`dock-tools sweep`: dock-sweep's exit codes (dask_sweep), one line for anything unexpected."""
+    args, extra = _sweep_only_parser().parse_known_args(argv)
+    args.sweep_args = extra  # dock-sweep's options, parsed by its own code
+    try:
+        return args.func(args)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 1
+    except KeyboardInterrupt:  # before the sweep's own handler was installed
+        print("dock-tools sweep: interrupted", file=sys.stderr)
+        return 1
+    except Exception as exc:  # noqa: BLE001 - the promise is one line, never a traceback
+        _unexpected(exc, "dock-tools sweep")
+    return EXIT_ERROR
+
+
+def _quiet_stdout():
+    try:
+        sys.stdout = open(os.devnull, "w")
+    except OSError:
+        pass
+
+
+def _unexpected(exc, where):
+    if os.environ.get("DOCK_TOOLS_TRACEBACK"):
+        raise exc
+    print(f"dock-tools: error: {where}: unexpected {type(exc).__name__}: {_one_line(exc)} "
+          f"(DOCK_TOOLS_TRACEBACK=1 shows where)", file=sys.stderr)
 
 
 def _one_line(exc):

@@ -32,6 +32,8 @@ MAX_BATCH = 64
 BATCHES_PER_THREAD = 4
 
 POLL_S = 0.25              # how often the driver looks at the cluster's workers and the signals
+DEFAULT_RECONNECT_S = 10.0  # how long a lost scheduler has to come back (dock-tools sweep: --connect-timeout)
+RECONNECT_GRACE_S = 2.0    # beyond it, for Dask's own reconnection attempt to end
 RESULT_TIMEOUT_S = 30.0    # fetching a finished batch's results from its worker
 DEFAULT_WORKER_WAIT_S = 300.0
 
@@ -118,6 +120,7 @@ class Outcome:
     error: str = ""            # the first run error (the sweep stops on it)
     io_error: str = ""         # a write error (exit 3)
     stopped: bool = False      # interrupted by a signal
+    scheduler_lost: str = ""   # the scheduler went away and did not come back (exit 5)
     workers_seen: int = 0      # most workers at once
     threads: int = 0           # most worker threads at once
 
@@ -132,7 +135,7 @@ class Driver:
     driver fetched them is simply handed out again (no strike: it ran to its end)."""
 
     def __init__(self, client, directory, work, throttle_ms=0, batch_cap=MAX_BATCH, progress=None,
-                 worker_wait_s=DEFAULT_WORKER_WAIT_S, stop=None, canary=True):
+                 worker_wait_s=DEFAULT_WORKER_WAIT_S, stop=None, canary=True, reconnect_s=DEFAULT_RECONNECT_S):
         self.client, self.dir, self.work = client, directory, work
         self.manifest_text = work.request.manifest_json()
         self.throttle_ms, self.batch_cap = throttle_ms, batch_cap
@@ -153,6 +156,9 @@ class Driver:
         self.counter = 0
         self.no_workers_since = None
         self.last_poll = -math.inf
+        self.reconnect_s = reconnect_s
+        self.disconnected_since = None   # when the client lost its scheduler (None: connected)
+        self.address = _scheduler_address(client)
 
     # -- what to run next
     def _unassigned(self):
@@ -200,14 +206,15 @@ class Driver:
         self.last_poll = now
         try:
             current = dict(self.client.nthreads())
-        except Exception as exc:  # noqa: BLE001 - the scheduler went away
-            self._fail(f"lost the Dask scheduler ({_one_line(exc)})")
-            current = {}
+        except Exception:  # noqa: BLE001 - the scheduler went away: _connected() tells
+            return
         for key, t in list(self.tasks.items()):
             if t.worker not in current:
                 self._release(key)
                 if t.future.status == "finished":
                     self._again(t, f"worker {t.worker} left with the results of a finished batch")
+                elif t.future.status == "cancelled":  # by a lost scheduler, not by this worker: no strike
+                    (self.retries if t.batch.retry else self.redo).appendleft(t.batch)
                 else:
                     self._lost(t, f"worker {t.worker} died or left the cluster")
         for w in list(self.load):
@@ -313,6 +320,34 @@ class Driver:
             hint = "; a worker needs the venv with libdock-tools and the built libdock_sweep module (docs/distributed.md)"
         self._fail(f"{_one_line(exc)} (on worker {t.worker}){hint}")
 
+    # -- the scheduler
+    def _connected(self):
+        """False while the client has lost its scheduler. Dask cancels every future at once then and
+        tries to reconnect for its timeout; the batches held are put back (they ran, or not, on
+        workers the driver can no longer reach: no strike) and handed out again if the scheduler
+        comes back within reconnect_s. If it does not, the sweep stops: result.scheduler_lost."""
+        status = self.client.status
+        now = time.monotonic()
+        if status == "running":
+            if self.disconnected_since is not None:
+                say(f"the Dask scheduler at {self.address} answers again: handing out the runs it lost")
+                self.disconnected_since = None
+                self._poll_workers(force=True)
+            return True
+        if self.disconnected_since is None:
+            self.disconnected_since = now
+            say(f"lost the connection to the Dask scheduler at {self.address}; waiting up to {self.reconnect_s:g} s "
+                f"for it")
+        for key, t in list(self.tasks.items()):   # their futures are cancelled: nothing to fetch
+            self._release(key)
+            (self.retries if t.batch.retry else self.redo).appendleft(t.batch)
+        self.load.clear()
+        if status in ("closing", "closed") or now - self.disconnected_since > self.reconnect_s + RECONNECT_GRACE_S:
+            self.result.scheduler_lost = (f"lost the Dask scheduler at {self.address} (no answer for "
+                                          f"{now - self.disconnected_since:.0f} s)")
+            self.stopping = True
+        return False
+
     # -- the loop
     def run(self):
         from distributed import wait
@@ -321,6 +356,11 @@ class Driver:
             if self.stop is not None and self.stop.requested and not self.stopping:
                 self.stopping = True
                 self.result.stopped = True
+            if not self._connected():
+                if self.result.scheduler_lost or self.stopping:
+                    break
+                time.sleep(POLL_S)
+                continue
             self._assign()
             if not self.tasks and (self.stopping or self._unassigned() == 0):
                 break
@@ -331,6 +371,8 @@ class Driver:
                     done, _ = wait(futures, timeout=POLL_S, return_when="FIRST_COMPLETED")
                 except TimeoutError:
                     pass
+                except Exception:  # noqa: BLE001 - futures cancelled (the scheduler went away, _connected)
+                    done = {f for f in futures if f.status != "pending"}
             else:
                 time.sleep(POLL_S)
             # Fetch what came back, hand out the next batches, then check and write: a worker holds
@@ -351,12 +393,21 @@ class Driver:
                     self._again(t, f"the results of worker {t.worker} could not be fetched")
                 elif status == "error":
                     self._errored(t)
-                else:  # cancelled by someone else (e.g. a scheduler restart): not the batch's doing
+                elif self.client.status != "running":  # the scheduler went away: _connected() puts it back
+                    (self.retries if t.batch.retry else self.redo).appendleft(t.batch)
+                else:  # cancelled by someone else: not the batch's doing
                     self._again(t, f"the scheduler cancelled a batch of worker {t.worker}")
             self._poll_workers()
             if self.progress:
                 self.progress.tick()
         return self.result
+
+
+def _scheduler_address(client):
+    try:
+        return client.scheduler.address
+    except AttributeError:
+        return "?"
 
 
 def worker_host(address):
