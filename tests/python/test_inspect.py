@@ -134,3 +134,43 @@ def test_inspect_usbl_outlier_reported_apart(tmp_path):
     text = "\n".join(lines)
     assert "USBL: 31 fixes, 1 outliers drawn; error of the others median 0.50 m, max 0.50 m; " \
            "outliers' error median 40.00 m" in text
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "libdock_tools.cli", *args], capture_output=True, text=True,
+                          env={**os.environ, "MPLBACKEND": "Agg"})
+
+
+def test_inspect_refuses_a_results_log(tmp_path):
+    """A sweep's results log was inspected as one run (its last result), with a matplotlib warning
+    and its source line on stderr."""
+    from conftest import write_results
+    log = write_results(tmp_path / "results.lcmlog", [result_msg(trial=t) for t in range(3)])
+    cp = _cli("inspect", log)
+    assert cp.returncode == 2, cp.stdout
+    assert cp.stderr.count("\n") == 1 and "3 RUN_RESULT events: this is not one run's log but a sweep's results log" \
+        in cp.stderr and "Warning" not in cp.stderr, cp.stderr
+    assert not (tmp_path / "results.png").exists()
+
+
+def test_inspect_refuses_two_run_logs_joined(tmp_path):
+    """Two run logs concatenated were inspected as one run."""
+    a = make_run_log(tmp_path / "a.lcmlog")
+    data = open(a, "rb").read()
+    (tmp_path / "ab.lcmlog").write_bytes(data + data)
+    cp = _cli("inspect", str(tmp_path / "ab.lcmlog"))
+    assert cp.returncode == 2 and "2 RUN_RESULT events" in cp.stderr and "two logs joined" in cp.stderr, cp.stderr
+    # the second log cut before its RUN_RESULT: found by its event numbers starting again at 0
+    (tmp_path / "ab2.lcmlog").write_bytes(data + data[:len(data) // 2])
+    cp = _cli("inspect", str(tmp_path / "ab2.lcmlog"))
+    assert cp.returncode == 2 and f"numbered 0 after" in cp.stderr and f"at byte {len(data)}" in cp.stderr, cp.stderr
+    assert not (tmp_path / "ab.png").exists() and not (tmp_path / "ab2.png").exists()
+
+
+def test_inspect_of_a_run_with_empty_panels_prints_no_warning(tmp_path):
+    """A run log without navigation or guidance events: the panels without data get no legend and no
+    matplotlib warning reaches stderr."""
+    log = write_log(tmp_path / "bare.lcmlog", [("RUN_RESULT", result_msg(), 1000)])
+    cp = _cli("inspect", log)
+    assert cp.returncode == 0, cp.stderr
+    assert "Warning" not in cp.stderr and "legend" not in cp.stderr, cp.stderr

@@ -263,6 +263,7 @@ def main(argv=None):
     if extra:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     warnings.simplefilter("ignore", LogWarning)  # the readers' warnings are printed as notes
+    warnings.showwarning = _warning_as_note       # any other (matplotlib, numpy): one line, no source line
     try:
         return args.func(args)
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
@@ -300,6 +301,10 @@ def _main_sweep(argv):
     except Exception as exc:  # noqa: BLE001 - the promise is one line, never a traceback
         _unexpected(exc, "dock-tools sweep")
     return EXIT_ERROR
+
+
+def _warning_as_note(message, category, filename, lineno, file=None, line=None):
+    print(f"dock-tools: note: {category.__name__}: {_one_line(message)}", file=sys.stderr)
 
 
 def _quiet_stdout():

@@ -45,7 +45,7 @@ def _decorate(ax, xlabel=None, ylabel=None, title=None, legend=False):
         ax.set_ylabel(ylabel)
     if title is not None:
         ax.set_title(title)
-    if legend:
+    if legend and ax.get_legend_handles_labels()[0]:  # a panel with nothing drawn has no legend
         ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
 

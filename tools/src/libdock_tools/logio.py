@@ -503,9 +503,34 @@ class RunLog:
         return len(self.channels.get(channel, ()))
 
 
+def check_one_run(index: FrameIndex):
+    """A run's log holds one run: its event numbers increase (LCM numbers a log's events 0, 1, 2, ...)
+    and at most one RUN_RESULT, its last event. LogError otherwise: two logs joined, or a sweep's
+    results log (one RUN_RESULT per run)."""
+    path = index.path
+    results = [i for i, ch in enumerate(index.channels) if ch == "RUN_RESULT"]
+    if len(results) > 1:
+        whole = len(results) == len(index)
+        raise LogError(path, int(index.offsets[results[1]]),
+                       f"{len(results)} RUN_RESULT events: this is not one run's log "
+                       + ("but a sweep's results log (score it with dock-tools score; a run's log comes from "
+                          "dock-sim --log or dock-sweep --log-run)" if whole else "(two logs joined?)"))
+    back = np.flatnonzero(np.diff(index.event_numbers) <= 0)
+    if back.size:
+        i = int(back[0]) + 1
+        raise LogError(path, int(index.offsets[i]),
+                       f"event {i} is numbered {int(index.event_numbers[i])} after {int(index.event_numbers[i - 1])}: "
+                       f"a second log starts here (two logs joined?); inspect reads one run's log")
+    if results and results[0] != len(index) - 1:
+        raise LogError(path, int(index.offsets[results[0] + 1]),
+                       "events after the run's RUN_RESULT (two logs joined?); inspect reads one run's log")
+
+
 def read_run_log(path, channels=None) -> RunLog:
-    """Reads a dock-sim run log into arrays per channel."""
-    index, msgs, _ = read_events(path, channels)
+    """Reads a dock-sim run log into arrays per channel (check_one_run: exactly one run)."""
+    index = scan_frames(path)
+    check_one_run(index)
+    index, msgs, _ = read_events(path, channels, index)
     arrays = {ch: to_structured(m, CHANNEL_TYPES[ch]) for ch, m in msgs.items()}
     res = arrays.get("RUN_RESULT")
     result = res[-1] if res is not None and len(res) else None
