@@ -27,6 +27,11 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return out;
 }
 
+std::string quoted_for_message(const std::string& s, std::size_t limit) {
+    if (s.size() <= limit) return printable(s);
+    return printable(s.substr(0, limit)) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
 bool parse_double(const std::string& text, double* out) {
     const std::string t = trim(text);
     if (t.empty()) return false;

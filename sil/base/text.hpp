@@ -19,6 +19,9 @@ bool parse_int(const std::string& text, long long lo, long long hi, long long* o
 std::string format_number(double v);
 /// s with every byte outside printable ASCII written as \xNN (for messages quoting input).
 std::string printable(const std::string& s);
+/// printable() of at most `limit` bytes of s, the rest counted ("xxxx... (100000 bytes)"): what a
+/// one-line message echoes of an input.
+std::string quoted_for_message(const std::string& s, std::size_t limit);
 /// Shortest text that parses back to the same float ("-0.7", "5.5").
 std::string format_float(float v);
 

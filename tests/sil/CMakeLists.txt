@@ -9,6 +9,9 @@ function(sil_add_check_test name)
   set_tests_properties(sil.${name} PROPERTIES LABELS "sil" TIMEOUT 900 ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
 endfunction()
 
+# The base layer's write rule (safe_write) and SHA-256.
+sil_add_check_test(test_safe_write "${CMAKE_CURRENT_SOURCE_DIR}/test_safe_write.cpp")
+
 include("${CMAKE_CURRENT_SOURCE_DIR}/plant_tests.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/sensing_tests.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/vehicle_tests.cmake")
