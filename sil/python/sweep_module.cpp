@@ -8,7 +8,9 @@
 //
 // Test-only hook: when the environment variable LIBDOCK_SWEEP_TEST_ABORT_RUN holds a run key
 // (level:method:current_index:trial), run_batch calls abort() (core dumps off) instead of running
-// that run, so the tests can make a run kill its worker process.
+// that run, so the tests can make a run kill its worker process. With LIBDOCK_SWEEP_TEST_ABORT_ONCE
+// set to a path as well, only the first process to create that file (O_EXCL) aborts: the run kills
+// its worker once and runs when it is retried.
 // Test-only build: compiled with LIBDOCK_SWEEP_FAKE_RUN (tests/dask/CMakeLists.txt), the module's
 // runs are the sweep tests' fake ones (tests/sil/sweep_fake_run.hpp): a "worker with another
 // build" for the driver's check of each host's first result.
@@ -21,6 +23,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fcntl.h>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -29,6 +32,7 @@
 #include <sys/resource.h>
 #include <thread>
 #include <tuple>
+#include <unistd.h>
 #include <vector>
 
 #include "cli_common.hpp"
@@ -47,6 +51,17 @@ using namespace nb::literals;
 namespace {
 
 const char* const kAbortVariable = "LIBDOCK_SWEEP_TEST_ABORT_RUN";
+const char* const kAbortOnceVariable = "LIBDOCK_SWEEP_TEST_ABORT_ONCE";
+
+// The abort hook's run: abort now? (once: only the process that creates the marker file)
+bool abort_now() {
+    const char* once = std::getenv(kAbortOnceVariable);
+    if (once == nullptr || *once == '\0') return true;
+    const int fd = ::open(once, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0) return false;
+    ::close(fd);
+    return true;
+}
 
 using Key = std::tuple<int, int, int, int>;  // (level, method id, current index, trial)
 
@@ -106,7 +121,7 @@ std::optional<sil::RunKey> abort_key() {
 sil::RunFunction make_run(long long throttle_ms, std::optional<sil::RunKey> crash) {
     return [throttle_ms, crash](const sil::RunSpec& spec) {
         const sil::RunKey key{spec.level, spec.method_id, spec.current_index, spec.trial};
-        if (crash && *crash == key) abort_without_core();
+        if (crash && *crash == key && abort_now()) abort_without_core();
         if (throttle_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(throttle_ms));
         try {
 #ifdef LIBDOCK_SWEEP_FAKE_RUN
@@ -206,6 +221,7 @@ NB_MODULE(libdock_sweep, m) {
     nb::exception<sil::ManifestMismatch>(m, "DirectoryRefused", PyExc_RuntimeError);
 
     m.attr("ABORT_RUN_VARIABLE") = kAbortVariable;
+    m.attr("ABORT_ONCE_VARIABLE") = kAbortOnceVariable;
     m.attr("MANIFEST_VERSION") = sil::kManifestVersion;
 
     nb::class_<sil::SweepRequest>(m, "Request", "A sweep request (sil::SweepRequest).")

@@ -100,6 +100,26 @@ def test_worker_killed_mid_sweep_loses_only_its_batch(reference, tmp_path):
 
 
 @needs_dock_sweep
+def test_run_that_kills_its_worker_once_is_retried_alone(reference, tmp_path):
+    """The retry path forced (the SIGKILL test above may land between two batches and lose none):
+    a run that kills its worker once (the abort hook, once) loses exactly its batch; the batch's
+    runs are retried one per task and the result set is dock-sweep's."""
+    _, ref = reference
+    out = tmp_path / "dask"
+    key = nat.WorkList(nat.parse_sweep_line(["--out", "x", *REQUEST]).request).key_text(30)
+    r = run(driver_cmd(out, *REQUEST), env={nat.ABORT_RUN_VARIABLE: key,
+                                            nat.ABORT_ONCE_VARIABLE: str(tmp_path / "aborted-once")})
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "aborted-once").exists()         # the hook did fire
+    lost = re.findall(r"worker tcp://127\.0\.0\.1:\d+ [a-z ]+ while it held (\d+) runs? from \S+: retrying them one "
+                      r"at a time", r.stderr)
+    # one batch lost: at most ceil(189 / (4 x 2)) = 24 runs, and at least the run at position 30
+    assert len(lost) == 1 and 1 <= int(lost[0]) <= 24, r.stderr
+    assert "killed its worker twice" not in r.stderr
+    assert load_results(out / "results.lcmlog") == ref   # no run lost, none twice
+
+
+@needs_dock_sweep
 def test_run_that_kills_its_worker_twice_stops_the_sweep(small_reference, tmp_path):
     _, ref = small_reference
     out = tmp_path / "dask"
