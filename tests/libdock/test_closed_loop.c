@@ -210,6 +210,66 @@ START_TEST(test_cross_current)
 }
 END_TEST
 
+/* Touchdown's final alignment against its own equation (eq. 10), in the kinematic loop with a
+ * 0.3 m/s cross current. From the switch (d = d_f, beta and d_f frozen) the reference turns from
+ * beta to 0 at the station, psi_ref(d) = beta/2 (1 - cos(pi d / d_f)), while the current keeps
+ * pushing: the vehicle drifts by dy/dd = -v_y / v_x per metre of d, with (kinematic_vehicle.h, no
+ * along-axis current) u_w = u - v_c sin(psi), v_x = u_w cos(psi), v_y = u_w sin(psi) + v_c. v_y grows
+ * monotonically with psi over (-pi/2, pi/2) (dv_y/dpsi = cos(psi) (u - 2 v_c sin(psi)) > 0) and v_y = 0
+ * at beta (the crab that holds the line); the heading lags the reference (first order, tau 1 s)
+ * but stays between beta and psi_ref, which moves one way only, so the drift from the switch to the
+ * mouth plane (d = 0.70 m) is at most D = integral over d in [0.70, d_f] of |v_y / v_x| at psi_ref(d).
+ * With eq. (10)'s sign flipped (psi_ref jumps to 0 at the switch and returns to beta) the drift
+ * comes out at 0.166-0.182 m against D = 0.137 m (and the right sign at 0.042 m), all inside the
+ * 0.5 m mouth bound of test_cross_current. */
+START_TEST(test_touchdown_final_alignment_drift)
+{
+    const double cy = ((_i % 2) == 0) ? CL_CROSS_CURRENT_MPS : -CL_CROSS_CURRENT_MPS;
+    dock_law_params_t params;
+    dock_law_state_t state;
+    kv_params_t vp = kv_default_params(0.0, cy);
+    kv_state_t vs;
+    double y_switch = 0.0, y_e = 0.0, d_integral = 0.0;
+    float beta = 0.0f, d_f = 0.0f;
+    int switched = 0, crossed = 0, k, i;
+    const int n = 2000;
+    ck_assert_int_eq(dock_law_default_params(DOCK_METHOD_TOUCHDOWN, (float)CL_DT_S, &params), DOCK_OK);
+    ck_assert_int_eq(dock_law_init(&state, &params), DOCK_OK);
+    kv_reset(&vs, &vp, CL_START_X_M, CL_START_Y_M, 0.0);
+    for (k = 0; (k < CL_MAX_STEPS) && !crossed; k++) {
+        dock_input_t in = kv_input(&vs, &vp);
+        dock_output_t out;
+        const double x0 = vs.x_m, y0 = vs.y_m;
+        ck_assert_int_eq(dock_law_step(&state, &params, &in, &out), DOCK_OK);
+        if (!switched && (out.mode == DOCK_MODE_TD_FINAL_ALIGN)) {
+            switched = 1;
+            y_switch = vs.y_m;
+            beta = state.u.touchdown.beta_rad;
+            d_f = state.u.touchdown.d_f_m;
+        }
+        kv_step(&vs, &vp, (double)out.heading_ref_rad, (double)out.surge_ref_mps, CL_DT_S);
+        if ((x0 < CL_MOUTH_X_M) && (vs.x_m >= CL_MOUTH_X_M)) {
+            crossed = 1;
+            y_e = y0 + (CL_MOUTH_X_M - x0) / (vs.x_m - x0) * (vs.y_m - y0);
+        }
+    }
+    ck_assert(switched && crossed);
+    ck_assert_msg((double)d_f > -CL_MOUTH_X_M, "d_f %.3f m inside the mouth plane", (double)d_f);
+    for (i = 0; i < n; i++) { /* midpoint rule over d in [0.70, d_f] */
+        const double d = -CL_MOUTH_X_M + ((double)d_f + CL_MOUTH_X_M) * ((double)i + 0.5) / (double)n;
+        const double psi = 0.5 * (double)beta * (1.0 - cos(KV_PI * d / (double)d_f));
+        const double uw = vp.dock_speed_mps - cy * sin(psi);
+        d_integral += fabs((uw * sin(psi) + cy) / (uw * cos(psi))) * ((double)d_f + CL_MOUTH_X_M) / (double)n;
+    }
+    printf(
+        "closed_loop: touchdown current (0, %+.1f): beta %+.4f rad, d_f %.3f m, y at the switch %+.4f m, drift to the "
+        "mouth %+.4f m, eq. (10) bound %.4f m\n",
+        cy, (double)beta, (double)d_f, y_switch, y_e - y_switch, d_integral);
+    ck_assert_msg(fabs(y_e - y_switch) <= d_integral + 0.002, "drift %.4f m beyond eq. (10)'s %.4f m",
+                  fabs(y_e - y_switch), d_integral);
+}
+END_TEST
+
 static Suite *closed_loop_suite(void)
 {
     Suite *s = suite_create("closed_loop");
@@ -222,6 +282,7 @@ static Suite *closed_loop_suite(void)
     tcase_add_test(tc_model, test_vehicle_wrap);
     tcase_add_loop_test(tc_none, test_no_current, 0, DOCK_METHOD_COUNT);
     tcase_add_loop_test(tc_cross, test_cross_current, 0, 2 * DOCK_METHOD_COUNT);
+    tcase_add_loop_test(tc_cross, test_touchdown_final_alignment_drift, 0, 2);
     tcase_set_timeout(tc_none, 60.0);
     tcase_set_timeout(tc_cross, 60.0);
     suite_add_tcase(s, tc_model);

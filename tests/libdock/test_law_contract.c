@@ -41,6 +41,56 @@
 
 #include "law_contract_util.h"
 
+/* The phases a recorded docking run (law_contract_util.h: record_run, a cross current, from 300 m
+ * and 60 m) must pass through, in order, from each law's design (dock_types.h, the laws' headers):
+ * pure pursuit and PGCC one phase (PURSUIT), cross-track one (CROSS_TRACK); touchdown its
+ * cross-track phase, then the final alignment of eq. (10); sideslip cross-track, slide-out, and the
+ * final blend last (the parallel phase between them is left out when the run starts past its change
+ * point: the 60 m run); sliding path its approach path, then a sliding phase (ILOS or SRG) last;
+ * the fuzzy law at least two sections, a section last. A switch that never fires (the run stuck in
+ * its first phase) fails here: the check asked only for one change, the first step's. */
+static void check_phases(dock_method_t m, int which, const int32_t *modes, int n)
+{
+    int i, at = 0;
+    static const int32_t td[] = {DOCK_MODE_TD_CROSS_TRACK, DOCK_MODE_TD_FINAL_ALIGN};
+    static const int32_t ss[] = {DOCK_MODE_SS_CROSS_TRACK, DOCK_MODE_SS_SLIDE_OUT, DOCK_MODE_SS_FINAL};
+    const int32_t *need = NULL;
+    int n_need = 0;
+    ck_assert_int_ge(n, 1);
+    switch (m) {
+    case DOCK_METHOD_PURE_PURSUIT:
+    case DOCK_METHOD_PGCC:
+        ck_assert_msg(n == 1 && modes[0] == DOCK_MODE_PURSUIT, "%s run %d: %d phases", law_name(m), which, n);
+        break;
+    case DOCK_METHOD_CROSS_TRACK:
+        ck_assert_msg(n == 1 && modes[0] == DOCK_MODE_CROSS_TRACK, "%s run %d: %d phases", law_name(m), which, n);
+        break;
+    case DOCK_METHOD_TOUCHDOWN:
+        need = td;
+        n_need = 2;
+        ck_assert_int_eq(n, 2);
+        break;
+    case DOCK_METHOD_SIDESLIP:
+        need = ss;
+        n_need = 3;
+        ck_assert_int_eq(modes[n - 1], DOCK_MODE_SS_FINAL);
+        break;
+    case DOCK_METHOD_SLIDING_PATH:
+        ck_assert_msg(n == 2 && modes[0] == DOCK_MODE_SP_APPROACH &&
+                          (modes[1] == DOCK_MODE_SP_SLIDE_ILOS || modes[1] == DOCK_MODE_SP_SLIDE_SRG),
+                      "%s run %d: %d phases", law_name(m), which, n);
+        break;
+    default: /* fuzzy: sections 40 + k */
+        ck_assert_int_ge(n, 2);
+        ck_assert_int_gt(modes[n - 1], DOCK_MODE_FUZZY_SECTION_BASE);
+        break;
+    }
+    for (i = 0; (i < n) && (at < n_need); ++i) { /* need[] is a subsequence of the modes, in order */
+        at += (modes[i] == need[at]) ? 1 : 0;
+    }
+    ck_assert_msg(at == n_need, "%s run %d: the phases do not include the law's sequence", law_name(m), which);
+}
+
 START_TEST(bad_input)
 {
     const dock_method_t m = law_method(_i);
@@ -51,6 +101,7 @@ START_TEST(bad_input)
         int k;
         int injected = 0;
         int changes = 0;
+        int32_t modes[64];
         record_run(m, which, &g_run);
         law_init_default(m, &s, &p);
         for (k = 0; k < g_run.n; ++k) {
@@ -61,10 +112,12 @@ START_TEST(bad_input)
             ck_assert_int_eq(dock_law_step(&s, &p, &g_run.in[k], &out), DOCK_OK);
             ck_assert_msg(core_output_same(&out, &g_run.out[k]),
                           "%s run %d: output %d differs from the undisturbed run", law_name(m), which, k);
-            changes += ((out.flags & DOCK_FLAG_MODE_CHANGED) != 0u) ? 1 : 0;
+            if (((out.flags & DOCK_FLAG_MODE_CHANGED) != 0u) && (changes < 64)) {
+                modes[changes++] = out.mode;
+            }
         }
         ck_assert_int_gt(injected, 0);
-        ck_assert_int_ge(changes, 1); /* at least the first step (UNINIT -> the first phase) */
+        check_phases(m, which, modes, changes);
         printf("law_contract: %-12s run %d: %d steps, %d phase changes, %d rejected steps checked\n", law_name(m),
                which, g_run.n, changes, injected);
     }

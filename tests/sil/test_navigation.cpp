@@ -63,6 +63,9 @@ struct Result {
     double err2_sum = 0.0;  // position error squared, summed
     double max_err = 0.0;
     double final_err = 0.0;
+    double final_nees = 0.0;     // NEES of the last step, with the published covariance
+    double final_sigma_m = 0.0;  // sqrt of the published covariance's larger eigenvalue at the last step
+    double max_nees = 0.0;       // largest NEES after the first fixes
     double near_err2_sum = 0.0;  // within 40 m of the station
     int near_steps = 0;
     double cur_err_final = 0.0;
@@ -186,6 +189,9 @@ Result run_approach(const Kinematic& kin, int trial, const sil::SensorParams& sp
                                std::fabs(cey) <= 3.0 * std::sqrt(e.current_cov_m2ps2[3]));
         }
         r.final_err = err;
+        r.final_nees = nees;
+        r.final_sigma_m = std::sqrt(0.5 * (pxx + pyy) + std::sqrt(0.25 * (pxx - pyy) * (pxx - pyy) + pxy * pxy));
+        if (t >= 10.0) r.max_nees = std::fmax(r.max_nees, nees);
         r.cur_err_final = cerr;
         r.last_x = e.x_m;
     }
@@ -262,17 +268,25 @@ START_TEST(test_filter_consistency_straight_approach) {
     // Tolerances (derived; 20 trials of about 290 fixes each):
     // - The filter in its own frame: each trial's mean NEES is one independent sample; a
     //   consistent filter has mean 2. Not over-confident: the mean over trials at most 2 + 5
-    //   standard errors (sd of the trial means / sqrt(20)). Conservative by design (q_model and
-    //   the scale-drift allowance), but its variances at most 3 times the true ones: mean >= 2/3.
+    //   standard errors (sd of the trial means / sqrt(20)), and not under-confident either: at
+    //   least 2 - 5 standard errors (measured here 1.58 with a standard error of 0.17: the
+    //   allowance of q_model and the scale drift makes it conservative, within the window). The
+    //   former lower bound 2/3 ("variances at most 3 times the true ones") is where a filter with
+    //   a covariance 3 times too large sits, so half its draws passed; such a filter (every noise
+    //   variance of the navigation parameters times 3: the same gains, P times 3) gives 0.53 here,
+    //   with the standard error 0.06: refused.
     const double frame_se = frame_trial_sd / std::sqrt(static_cast<double>(trials));
     ck_assert_msg(mean_frame_nees <= 2.0 + 5.0 * frame_se, "frame NEES %.3f > 2 + 5 * %.3f", mean_frame_nees, frame_se);
-    ck_assert_msg(mean_frame_nees >= 2.0 / 3.0, "frame NEES %.3f < 2/3", mean_frame_nees);
+    ck_assert_msg(mean_frame_nees >= 2.0 - 5.0 * frame_se, "frame NEES %.3f < 2 - 5 * %.3f", mean_frame_nees, frame_se);
     // - Against the truth with the published covariance (the run's heading bias and sound-speed
     //   error are drawn once per trial, so the squared error is a mean over 20 draws of each
     //   run-constant term, the rest over thousands of fixes): measured / predicted mean squared
     //   error within the 99.9 % interval of chi2(20) / 20, [5.398 / 20, 47.498 / 20] =
     //   [0.270, 2.375] (the worst case of any mix of the two kinds of term), over the whole
-    //   approach and within 40 m of the station.
+    //   approach and within 40 m of the station. Twenty draws of the run-constant errors cannot
+    //   tell a covariance 3 times too large from a consistent one here (the ratio 1.43 / 3 = 0.48
+    //   lies inside the interval): the frame NEES above, taken over thousands of fixes with the
+    //   run's biases removed, is the check that does.
     const double ratio_all = err2 / pred2;
     const double ratio_near = near2 / near_pred2;
     ck_assert_msg(ratio_all >= 0.270 && ratio_all <= 2.375, "MSE ratio %.3f", ratio_all);
@@ -347,7 +361,15 @@ START_TEST(test_outliers_rejected) {
     ck_assert_int_gt(r.outliers_delivered, 20);
     ck_assert(r.outliers_rejected >= (r.outliers_delivered * 95) / 100);
     ck_assert_int_eq(r.rejected, r.outliers_rejected + r.good_rejected);
-    ck_assert(r.final_err < 0.5);
+    std::printf("outlier test: final error %.3f m, published sigma %.3f m, final NEES %.2f, largest NEES %.2f\n",
+                r.final_err, r.final_sigma_m, r.final_nees, r.max_nees);
+    // The estimate stays consistent with its own covariance through the outliers: every step's
+    // NEES within chi2_2(1 - 1e-6) = 27.63 (a consistent Gaussian error exceeds it at a step with
+    // probability 1e-6; measured: the largest 8.6). The former bound, a final error under 0.5 m,
+    // passed with the USBL lever arm left out of the sensor model (a 0.5 m systematic error: final
+    // error 0.35 m, NEES 57).
+    ck_assert_msg(r.max_nees <= kChi2_2_1e6, "largest NEES %.2f > %.2f", r.max_nees, kChi2_2_1e6);
+    ck_assert_msg(r.final_nees <= kChi2_2_1e6, "final NEES %.2f > %.2f", r.final_nees, kChi2_2_1e6);
 }
 END_TEST
 
@@ -359,7 +381,12 @@ START_TEST(test_reinit_after_wrong_prior) {
     const Result r = run_approach(kin, 1, unbiased_sensor_params(), 120.0, 60.0, 1.0);
     ck_assert_int_ge(r.stats.usbl_reinit, 1);
     ck_assert_int_ge(r.rejected, 9);
-    ck_assert(r.final_err < 1.0);
+    std::printf("re-initialisation: final error %.3f m, published sigma %.3f m, final NEES %.2f\n", r.final_err,
+                r.final_sigma_m, r.final_nees);
+    // Converged after the restart: the final error within its own covariance's chi2_2(1 - 1e-6)
+    // region (measured NEES 0.17; the former bound of 1.0 m passed with the lever arm left out of
+    // the sensor model: 0.52 m, NEES 179).
+    ck_assert_msg(r.final_nees <= kChi2_2_1e6, "final NEES %.2f > %.2f", r.final_nees, kChi2_2_1e6);
 }
 END_TEST
 
@@ -372,7 +399,11 @@ START_TEST(test_bottom_lock_loss_fallback) {
     const Result r = run_approach(kin, 2, unbiased_sensor_params());  // the fallback, not the biases
     ck_assert_int_gt(r.stats.dvl_water_fallback, 5000);
     ck_assert(static_cast<double>(r.inside99) / r.steps >= 0.95);
-    ck_assert(r.max_err < 2.0);
+    std::printf("bottom-lock loss: max error %.3f m, largest NEES %.2f, steps beyond chi2(1 - 1e-6) %d\n", r.max_err,
+                r.max_nees, r.over_1e6);
+    // The covariance covers the error at every step of the fallback, not just 99 % of them: no
+    // step beyond chi2_2(1 - 1e-6) (the former max_err < 2.0 m was ten times the error measured).
+    ck_assert_int_eq(r.over_1e6, 0);
 }
 END_TEST
 
