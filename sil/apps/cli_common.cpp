@@ -4,8 +4,10 @@
 #include <iostream>
 #include <memory>
 
+#include "sil/base/sha256.hpp"
 #include "sil/base/text.hpp"
 #include "sil/pil/pil_link.hpp"
+#include "sil/sweep/sweep_manifest.hpp"
 #include "sil/vehicle/law_settings.hpp"
 
 namespace sil::cli {
@@ -20,6 +22,9 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program) {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
+        return 0;
+    } catch (const CLI::CallForVersion& e) {
+        std::cout << e.what() << "\n";
         return 0;
     } catch (const CLI::ParseError& e) {
         return usage_error(program, e.what());
@@ -83,6 +88,22 @@ CLI::Option* add_pil_option(CLI::App& app, std::string* firmware) {
                     "build's firmware/dock-pil.elf; docs/pil.md)")
         ->expected(0, 1)
         ->type_name("[FIRMWARE]");
+}
+
+std::string firmware_identity(const PilEndpoint& endpoint) {
+    try {
+        return sha256_file_hex(endpoint.firmware_path);
+    } catch (const std::exception& e) {
+        throw UsageError(std::string("--pil: ") + e.what());
+    }
+}
+
+void add_version_flag(CLI::App& app, const std::string& program) {
+    app.set_version_flag("--version",
+                         program + " " + software_version() + " (result schema " +
+                             std::to_string(kResultSchemaVersion) + ", manifest version " +
+                             std::to_string(kManifestVersion) + ")",
+                         "print the version and exit");
 }
 
 PilEndpoint pil_endpoint_of(const CLI::App& app, const std::string& firmware) {

@@ -40,6 +40,12 @@ CLI::Option* add_pil_option(CLI::App& app, std::string* firmware);
 /// image or QEMU.
 PilEndpoint pil_endpoint_of(const CLI::App& app, const std::string& firmware);
 
+/// The firmware image's identity for a PIL sweep's manifest: its SHA-256 (hex). Throws UsageError.
+std::string firmware_identity(const PilEndpoint& endpoint);
+
+/// Adds --version: "PROGRAM VERSION (result schema 2, manifest version 2)" on stdout, exit 0.
+void add_version_flag(CLI::App& app, const std::string& program);
+
 /// Parses exactly n comma-separated finite numbers; throws UsageError naming the option.
 std::vector<double> parse_numbers(const std::string& option, const std::string& text, std::size_t n);
 

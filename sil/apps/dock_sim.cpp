@@ -7,6 +7,7 @@
 // (invalid scenario, I/O error).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -14,9 +15,12 @@
 
 #include "cli_common.hpp"
 #include "sil/base/angle.hpp"
+#include "sil/base/safe_write.hpp"
+#include "sil/base/text.hpp"
 #include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/sweep/sweep_dir.hpp"
 #include "sil/sweep/sweep_request.hpp"
 #include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
@@ -36,6 +40,7 @@ struct Line {
 
 void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+    sil::cli::add_version_flag(app, kProgram);
     app.add_option("--method", l->method,
                    "guidance law: pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path (required)")
         ->type_name("NAME");
@@ -56,7 +61,10 @@ void build(CLI::App& app, Line* l) {
     app.add_option("--time-limit", l->time_limit,
                    "simulated time limit, s (default: distance / u_dock * 1.5 + 60; at most 36000)")
         ->check(sil::cli::positive_number());
-    app.add_option("--log", l->log, "write the run's LCM event log (simulated-time stamps)")->type_name("PATH");
+    app.add_option("--log", l->log,
+                   "write the run's LCM event log (simulated-time stamps); it appears at PATH when the run ends "
+                   "(temporary + rename); never through a link, over an input or into a sweep's results directory")
+        ->type_name("PATH");
     app.add_flag("--zero-wall-time", l->zero_wall_time, "write wall_time_s = 0 (byte-comparable logs)");
     sil::cli::add_law_options(app, &l->sets, &l->station_estimate);
     sil::cli::add_pil_option(app, &l->pil);
@@ -96,6 +104,25 @@ sil::RunSpec spec_of(const Line& l) {
     return spec;
 }
 
+// --log PATH under the write rule, checked before the run (sil/base/safe_write.hpp): not a link,
+// not a file of another kind, not the firmware image (an input), and not in a sweep's results
+// directory, which only the dock-sweep holding its lock writes (dock-sweep --log-run writes a run's
+// log into DIR/runs/). Throws UsageError.
+void check_log_path(const std::string& path, const std::vector<std::string>& inputs) {
+    const std::string dir = std::filesystem::path(path).parent_path().string();
+    if (sil::is_results_directory(dir.empty() ? "." : dir)) {
+        throw sil::cli::UsageError("--log " + sil::quoted_for_message(path, 4096) +
+                                   ": in a sweep's results directory (" + (dir.empty() ? "." : dir) +
+                                   " holds manifest.json or .dock-sweep.lock): only that sweep writes there; "
+                                   "dock-sweep --out DIR --log-run KEY writes a run's log into DIR/runs/");
+    }
+    try {
+        sil::check_output_path(path, inputs);
+    } catch (const sil::OutputRefused& e) {
+        throw sil::cli::UsageError(std::string("--log: ") + e.what());
+    }
+}
+
 // The firmware's figures of a PIL run (docs/pil.md), and the failure that ended it, if any.
 void print_pil(const sil::PilReport& p) {
     const double per = p.instructions_per_count;
@@ -119,7 +146,7 @@ int main(int argc, char** argv) {
     if (parsed >= 0) return parsed;
     sil::RunSpec spec;
     try {
-        if (!l.list_params.empty()) {
+        if (app.count("--list-params") > 0) {
             int id = 0;
             try {
                 id = sil::method_id(l.list_params);
@@ -129,10 +156,13 @@ int main(int argc, char** argv) {
             std::fputs(sil::law_param_table_text(id).c_str(), stdout);
             return 0;
         }
+        if (app.count("--method") > 0 && sil::trim(l.method).empty())
+            throw sil::cli::UsageError("--method: an empty name");
         if (l.method.empty()) throw sil::cli::UsageError("--method is required");
         if (app.count("--log") > 0 && l.log.empty()) throw sil::cli::UsageError("--log: empty path");
         spec = spec_of(l);
         spec.pil = sil::cli::pil_endpoint_of(app, l.pil);
+        if (!spec.log_path.empty()) check_log_path(spec.log_path, {spec.pil.firmware_path});
     } catch (const std::invalid_argument& e) {
         return sil::cli::usage_error(kProgram, e.what());
     }

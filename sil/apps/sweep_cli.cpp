@@ -46,6 +46,7 @@ struct Line {
 
 void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+    cli::add_version_flag(app, kProgram);
     app.add_option("--out", l->out, "results directory (created when missing)")->required()->type_name("DIR");
     auto* full = app.add_flag("--full", l->full,
                               "the survey's protocol: levels 1,2,3, all 7 methods, 9x9 grid -0.4..0.4 step 0.1 m/s, "
@@ -90,20 +91,45 @@ void build(CLI::App& app, Line* l) {
     cli::add_pil_option(app, &l->pil);
 }
 
+// Attempts of a PIL run whose link or emulator fails (a QEMU held up by the machine's load, a
+// frame lost): the run is done again; after the last, its link_fault result is written and the
+// sweep stops (the engine), the same command running it again.
+constexpr int kPilAttempts = 3;
+
 // PIL (docs/pil.md): every run's law on the firmware, one QEMU per run, each with its own report;
-// a run that ends in a link or firmware failure is named on stderr.
+// a run that ends in a fault of the law or of the link is named on stderr.
 RunFunction pil_run(const RunFunction& run, const PilEndpoint& pil) {
     return [run, pil](const RunSpec& spec) {
-        RunSpec s = spec;
-        s.pil = pil;
-        s.pil.report = std::make_shared<PilReport>();
-        const dock::run_result_t r = run(s);
-        if (!s.pil.report->fault.empty()) {
-            std::fprintf(stderr, "%s: run %d:%s:%d:%d: guidance fault: %s\n", kProgram, spec.level, r.method.c_str(),
-                         spec.current_index, spec.trial, s.pil.report->fault.c_str());
+        for (int attempt = 1;; ++attempt) {
+            RunSpec s = spec;
+            s.pil = pil;
+            s.pil.report = std::make_shared<PilReport>();
+            const dock::run_result_t r = run(s);
+            const bool link = r.outcome == static_cast<int8_t>(Outcome::LinkFault);
+            if (!s.pil.report->fault.empty()) {
+                std::fprintf(stderr, "%s: run %d:%s:%d:%d: %s: %s%s\n", kProgram, spec.level, r.method.c_str(),
+                             spec.current_index, spec.trial,
+                             link ? ("PIL link failure (attempt " + std::to_string(attempt) + " of " +
+                                     std::to_string(kPilAttempts) + ")")
+                                        .c_str()
+                                  : "guidance fault",
+                             s.pil.report->fault.c_str(), link && attempt < kPilAttempts ? "; running it again" : "");
+            }
+            if (!link || attempt == kPilAttempts) return r;
         }
-        return r;
     };
+}
+
+// Options given with an empty value (--levels ""): refused by name, not read as the default.
+void refuse_empty_values(const CLI::App& app, const Line& l) {
+    const std::pair<const char*, const std::string*> values[] = {
+        {"--levels", &l.levels}, {"--methods", &l.methods}, {"--grid", &l.grid}, {"--grid-u", &l.grid_u},
+        {"--grid-v", &l.grid_v}, {"--start", &l.start},     {"--out", &l.out}};
+    for (const auto& [name, value] : values) {
+        if (app.count(name) > 0 && trim(*value).empty()) {
+            throw cli::UsageError(std::string(name) + ": an empty value (leave the option out for its default)");
+        }
+    }
 }
 
 // The request of a parsed line; throws std::invalid_argument (a usage error).
@@ -186,7 +212,10 @@ void print_summary(const SweepSummary& s, unsigned jobs) {
         line, sizeof line,
         "dock-sweep: %zu/%zu runs finished (%zu resumed, %zu run now) in %.1f s wall, %.2f runs/s, %u threads",
         s.resumed + s.executed, s.total, s.resumed, s.executed, s.wall_time_s, s.runs_per_s, jobs);
-    std::cerr << line << (outcomes.empty() ? "" : "; " + outcomes) << "\n";
+    std::cerr << line << (outcomes.empty() ? "" : "; " + outcomes)
+              << (s.logs_written > 0 ? "; " + std::to_string(s.logs_written) + " event logs of finished runs written"
+                                     : "")
+              << "\n";
 }
 
 }  // namespace
@@ -200,6 +229,8 @@ SweepLine parse_sweep_line(const std::vector<std::string>& args) {
         app.parse(reversed);
     } catch (const CLI::CallForHelp&) {
         throw cli::UsageError("--help: not a sweep option here (the help text is separate)");
+    } catch (const CLI::CallForVersion&) {
+        throw cli::UsageError("--version: not a sweep option here (dock-sweep --version prints it)");
     } catch (const CLI::ParseError& e) {
         throw cli::UsageError(e.what());
     }
@@ -207,6 +238,7 @@ SweepLine parse_sweep_line(const std::vector<std::string>& args) {
         throw cli::UsageError("--pil: the laws on the firmware run one QEMU per run on this machine: use dock-sweep "
                               "--pil for such a sweep");
     }
+    refuse_empty_values(app, l);
     try {
         return line_of(l, false);
     } catch (const cli::UsageError&) {
@@ -233,8 +265,10 @@ int sweep_main(int argc, char** argv, const RunFunction& run_function, std::func
     SweepLine line;
     PilEndpoint pil;
     try {
+        refuse_empty_values(app, l);
         pil = cli::pil_endpoint_of(app, l.pil);
         line = line_of(l, pil.enabled());
+        if (pil.enabled()) line.request.pil_firmware_sha256 = cli::firmware_identity(pil);
     } catch (const std::invalid_argument& e) {
         return cli::usage_error(kProgram, e.what());
     }

@@ -7,6 +7,7 @@
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -100,6 +101,27 @@ PilEndpoint default_pil_endpoint() {
     return ep;
 }
 
+std::string firmware_image_problem(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return errno_text("cannot be read");
+    if (!S_ISREG(st.st_mode)) return S_ISDIR(st.st_mode) ? "is a directory, not an ELF file" : "is not a regular file";
+    // ELF header (System V ABI): magic, class 1 (32-bit), data 1 (little-endian), e_type 2
+    // (executable) at byte 16, e_machine 40 (ARM) at byte 18, both little-endian 16-bit
+    unsigned char h[20] = {};
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    const ssize_t n = fd >= 0 ? ::read(fd, h, sizeof h) : -1;
+    if (fd >= 0) ::close(fd);
+    if (n != static_cast<ssize_t>(sizeof h) || std::memcmp(h,
+                                                           "\x7f"
+                                                           "ELF",
+                                                           4) != 0)
+        return "is not an ELF file";
+    if (h[4] != 1 || h[5] != 1) return "is not a 32-bit little-endian ELF file (a Cortex-M image is)";
+    if ((h[16] | h[17] << 8) != 2) return "is not an ELF executable (an object file or a library?)";
+    if ((h[18] | h[19] << 8) != 40) return "is an ELF file for another machine than ARM";
+    return "";
+}
+
 void check_pil_endpoint(const PilEndpoint& ep) {
     const auto bad = [](const std::string& what) { throw std::invalid_argument("PIL: " + what); };
     if (ep.firmware_path.empty()) {
@@ -108,6 +130,8 @@ void check_pil_endpoint(const PilEndpoint& ep) {
     if (access(ep.firmware_path.c_str(), R_OK) != 0) {
         bad(errno_text("firmware image " + ep.firmware_path));
     }
+    const std::string why = firmware_image_problem(ep.firmware_path);
+    if (!why.empty()) bad("firmware image " + ep.firmware_path + " " + why);
     if (resolve_executable(ep.qemu_path).empty()) {
         bad("QEMU executable '" + ep.qemu_path + "' not found (Debian: qemu-system-arm)");
     }

@@ -21,10 +21,15 @@ namespace sil {
 /// CMake found.
 PilEndpoint default_pil_endpoint();
 
-/// Checks an endpoint before a run: the firmware image is readable, QEMU is an executable (in
+/// Checks an endpoint before a run: the firmware image is a readable ARM ELF executable (not a
+/// directory, not another file: firmware_image_problem), QEMU is an executable (in
 /// PATH when the name has no '/'), the time bounds and the icount shift are in range. Throws
 /// std::invalid_argument naming what is wrong.
 void check_pil_endpoint(const PilEndpoint& endpoint);
+
+/// Why `path` cannot be a firmware image: missing, not a regular file (a directory), not an ELF
+/// file, not 32-bit little-endian, not an executable, not for ARM; "" when it can be.
+std::string firmware_image_problem(const std::string& path);
 
 class PilLink {
   public:

@@ -22,6 +22,8 @@ const char* pil_failure_name(PilFailure f) {
     return "unknown";
 }
 
+bool pil_failure_is_link(PilFailure f) { return f != PilFailure::Fault && f != PilFailure::Config; }
+
 PilError::PilError(PilFailure failure, const std::string& what) : std::runtime_error(what), failure_(failure) {}
 
 namespace pil {

@@ -16,7 +16,8 @@
 
 namespace sil {
 
-/// Why a PIL link failed; every kind ends the run as guidance_fault.
+/// Why a PIL link failed. Fault and Config end the run as guidance_fault (the law on the target
+/// failed); every other kind as link_fault (the link or the emulator failed; pil_failure_is_link).
 enum class PilFailure {
     Startup,   ///< QEMU could not be started, or no HELLO reply within the start-up time
     Timeout,   ///< no reply within the reply timeout
@@ -32,6 +33,12 @@ enum class PilFailure {
 
 /// Name of a failure kind ("timeout", "crc", ...).
 const char* pil_failure_name(PilFailure f);
+
+/// True for a failure of the link or the emulator (start-up, timeout, closed, framing, CRC,
+/// sequence, an ERROR frame, I/O), false for one of the law on the target (a processor fault,
+/// parameters its law refused). A reply timeout counts as the link's: a QEMU held up by the
+/// machine's load is told from a law that hangs by running the run again (docs/pil.md).
+bool pil_failure_is_link(PilFailure f);
 
 /// A PIL link or firmware failure: what() is one line naming it.
 class PilError : public std::runtime_error {

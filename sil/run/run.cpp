@@ -200,8 +200,9 @@ LoopEnd run_loop(const LoopSteps& l, Bus& bus, EventLogWriter* log, PlantSide& p
         if (ctl_tick) {
             try {
                 vehicle_side.tick(utime, (k % l.guidance_every) == 0);
-            } catch (const GuidanceFault&) {
-                end.outcome = Outcome::GuidanceFault;  // PIL link or firmware failure (docs/pil.md)
+            } catch (const GuidanceFault& e) {
+                // the law on the PIL target failed, or the link to it (docs/pil.md)
+                end.outcome = e.link() ? Outcome::LinkFault : Outcome::GuidanceFault;
                 bus.drain();
                 return end;
             }
@@ -246,7 +247,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
     Bus bus;
     std::unique_ptr<EventLogWriter> log;
     if (!spec.log_path.empty()) {
-        log.reset(new EventLogWriter(spec.log_path));
+        log.reset(new EventLogWriter(spec.log_path, {spec.pil.firmware_path}));  // never over the firmware
         bus.subscribe(".*", &EventLogWriter::on_event, log.get());
         bus.listen_all();
     }

@@ -76,7 +76,8 @@ std::string check_result_fields(const dock::run_result_t& r) {
     if (r.method != name)
         return "method name '" + printable(r.method) + "' is not that of method id " + std::to_string(r.method_id);
     Outcome outcome{};
-    if (!outcome_from_code(r.outcome, &outcome)) return "outcome code " + std::to_string(r.outcome) + " is not 0..5";
+    if (!outcome_from_code(r.outcome, &outcome))
+        return "outcome code " + std::to_string(r.outcome) + " is not " + outcome_code_range();
     if (r.outcome_name != outcome_name(outcome)) {
         return "outcome name '" + printable(r.outcome_name) + "' is not that of outcome code " +
                std::to_string(r.outcome);
@@ -310,17 +311,37 @@ void ResultsWriter::write(const dock::run_result_t& r) {
     const std::vector<unsigned char> ev = encode_result_event(r, next_);
     pending_.insert(pending_.end(), ev.begin(), ev.end());
     ++next_;
+    ++pending_events_;
 }
 
 void ResultsWriter::sync() {
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) throw std::runtime_error(path_ + ": cannot stat: " + std::strerror(errno));
+    const off_t start = st.st_size;  // O_APPEND: the batch goes here
     std::size_t done = 0;
     while (done < pending_.size()) {
         const ssize_t k = ::write(fd_, pending_.data() + done, pending_.size() - done);
         if (k < 0 && errno == EINTR) continue;
-        if (k <= 0) throw std::runtime_error(path_ + ": write error: " + std::strerror(errno));
+        if (k <= 0) {
+            const std::string why = k < 0 ? std::strerror(errno) : "nothing written";
+            // Our own partly written batch: cut it at once, so that no torn event of ours stays.
+            const bool cut = ::ftruncate(fd_, start) == 0 && ::fsync(fd_) == 0;
+            const std::size_t events = static_cast<std::size_t>(pending_events_);
+            next_ -= pending_events_;
+            pending_events_ = 0;
+            pending_.clear();
+            throw std::runtime_error(path_ + ": write error: " + why + " (" + std::to_string(events) +
+                                     " results not written; " +
+                                     (cut ? "the " + std::to_string(done) +
+                                                " bytes of them already written were cut, "
+                                                "the log ends at its last whole event"
+                                          : "the partly written bytes could not be cut: the next run cuts them") +
+                                     ")");
+        }
         done += static_cast<std::size_t>(k);
     }
     pending_.clear();
+    pending_events_ = 0;
     if (::fsync(fd_) != 0) throw std::runtime_error(path_ + ": fsync error: " + std::strerror(errno));
 }
 

@@ -28,12 +28,13 @@ constexpr std::int32_t kMaxDataBytes = 1 << 20;  ///< a longer payload is a dama
 }  // namespace results_log
 
 /// The checks every result read back must pass by itself: schema_version 2; level 1..3; method id
-/// 1..7 with its libdock name; outcome code 0..5 with its name; crossing flags 0 or 1, docked =>
+/// 1..7 with its libdock name; outcome code 0..6 with its name; crossing flags 0 or 1, docked =>
 /// both crossed, throat crossed => mouth crossed, a section not crossed has all its fields 0;
 /// every double finite; trial >= 0, current index >= -1, contact steps >= 0; currents within
 /// +-5 m/s, start within 5 km, u_dock in (0, 1.5] m/s, time limit in (0, 36000] s, sim time >= 0,
-/// mass > 0, wall time >= 0; station estimate empty, truth, fixes or filtered. Returns "" when it passes,
-/// else the first failed rule ("outcome code 7 is not 0..5").
+/// mass > 0, wall time >= 0; station estimate truth at Level 1 and only there, else fixes, fixes-gated
+/// or filtered. Returns "" when it passes,
+/// else the first failed rule ("outcome code 7 is not 0..6").
 std::string check_result_fields(const dock::run_result_t& r);
 
 /// The checks against a sweep's request: the identity is a run of the work list (*position set),
@@ -46,7 +47,7 @@ std::string check_result_against(const dock::run_result_t& r, const WorkList& wo
 struct DamagedRange {
     std::int64_t offset = 0;  ///< first byte
     std::int64_t bytes = 0;   ///< length (to the next sync word, or to the end of the file)
-    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 7 is not 0..5", ...
+    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 7 is not 0..6", ...
 };
 
 /// What reading a results log found.
@@ -97,6 +98,9 @@ class ResultsWriter {
     /// Buffers one event; throws std::runtime_error on failure.
     void write(const dock::run_result_t& r);
     /// Writes the buffered events and fsyncs: after this, a kill leaves at most a torn next event.
+    /// When a write fails (EFBIG, ENOSPC, EIO) the bytes of this batch already written are cut off
+    /// again (ftruncate to the size before it: bytes this writer wrote), so the log ends at its last
+    /// whole event; then std::runtime_error.
     void sync();
     std::int64_t events() const { return next_; }
 
@@ -104,6 +108,7 @@ class ResultsWriter {
     int fd_ = -1;
     std::string path_;
     std::int64_t next_ = 0;
+    std::int64_t pending_events_ = 0;
     std::vector<unsigned char> pending_;
 };
 

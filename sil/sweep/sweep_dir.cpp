@@ -220,16 +220,54 @@ MappedFile::~MappedFile() {
     if (data_ != nullptr) ::munmap(const_cast<unsigned char*>(data_), size_);
 }
 
-DirLock::DirLock(const std::string& dir) {
-    const std::string path = (fs::path(dir) / ".dock-sweep.lock").string();
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(path + ": cannot open: " + errtext());
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-        ::close(fd_);
-        throw std::runtime_error(dir + ": another dock-sweep is working in this directory");
+bool is_results_directory(const std::string& dir) {
+    struct stat st {};
+    for (const char* name : {"manifest.json", ".dock-sweep.lock"}) {
+        if (::lstat((fs::path(dir) / name).c_str(), &st) == 0) return true;
     }
+    return false;
 }
 
-DirLock::~DirLock() { ::close(fd_); }
+DirLock::DirLock(const std::string& dir) : path_((fs::path(dir) / ".dock-sweep.lock").string()) {
+    const std::string busy = dir + ": another dock-sweep is working in this directory";
+    dir_fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (dir_fd_ < 0) throw std::runtime_error(dir + ": cannot open the directory: " + errtext());
+    if (::flock(dir_fd_, LOCK_EX | LOCK_NB) == 0) {
+        dir_locked_ = true;
+    } else if (errno == EWOULDBLOCK) {
+        ::close(dir_fd_);
+        throw std::runtime_error(busy);
+    }  // else a file system that does not lock directories: the lock file alone, checked
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+        const std::string why = errtext();
+        ::close(dir_fd_);
+        throw std::runtime_error(path_ + ": cannot open: " + why);
+    }
+    struct stat st {};
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0 || ::fstat(fd_, &st) != 0) {
+        ::close(fd_);
+        ::close(dir_fd_);
+        throw std::runtime_error(busy);
+    }
+    device_ = static_cast<std::uint64_t>(st.st_dev);
+    inode_ = static_cast<std::uint64_t>(st.st_ino);
+}
+
+DirLock::~DirLock() {
+    ::close(fd_);
+    ::close(dir_fd_);
+}
+
+void DirLock::check_held() const {
+    if (dir_locked_) return;  // the directory's own lock holds whatever happens to the file
+    struct stat st {};
+    if (::lstat(path_.c_str(), &st) != 0 || static_cast<std::uint64_t>(st.st_dev) != device_ ||
+        static_cast<std::uint64_t>(st.st_ino) != inode_) {
+        throw std::runtime_error(path_ + " was removed or replaced while this sweep worked (another dock-sweep may "
+                                         "have started here): stopped before writing more; check the directory, then "
+                                         "run the same command again");
+    }
+}
 
 }  // namespace sil

@@ -68,17 +68,32 @@ class MappedFile {
     std::size_t size_ = 0;
 };
 
-/// An exclusive flock on DIR/.dock-sweep.lock for the life of the object (the kernel drops it when
-/// the process dies, SIGKILL included). Throws std::runtime_error when another sweep holds it.
+/// True when `dir` is a sweep's results directory (it holds manifest.json or .dock-sweep.lock):
+/// only the dock-sweep that holds its lock writes there.
+bool is_results_directory(const std::string& dir);
+
+/// An exclusive lock on a results directory for the life of the object (the kernel drops it when
+/// the process dies, SIGKILL included): an flock on the directory itself, which holds whatever
+/// happens to the files in it, and one on DIR/.dock-sweep.lock (what earlier dock-sweeps lock).
+/// Throws std::runtime_error when another sweep holds either. Where the file system does not lock
+/// directories, the lock file alone is the lock, and check_held() finds it removed or replaced.
 class DirLock {
   public:
     explicit DirLock(const std::string& dir);
     ~DirLock();
     DirLock(const DirLock&) = delete;
     DirLock& operator=(const DirLock&) = delete;
+    /// Throws std::runtime_error when the lock may no longer hold: the directory is not locked and
+    /// the lock file was removed or replaced (another sweep may have started). Called before each
+    /// write of results.
+    void check_held() const;
 
   private:
+    int dir_fd_ = -1;
     int fd_ = -1;
+    bool dir_locked_ = false;
+    std::string path_;
+    std::uint64_t device_ = 0, inode_ = 0;
 };
 
 }  // namespace sil

@@ -13,8 +13,10 @@
 #include <set>
 #include <thread>
 
+#include "sil/base/safe_write.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
+#include "sil/sweep/sweep_logs.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace fs = std::filesystem;
@@ -77,10 +79,17 @@ std::string run_log_path(const std::string& out_dir, const RunKey& key) {
 SweepDirectory::SweepDirectory(const std::string& out_dir, const WorkList& work, bool force_new, std::ostream* out)
     : dir_(out_dir), work_(work), done_(work.size(), 0) {
     std::error_code ec;
-    fs::create_directories(out_dir, ec);
+    fs::create_directories(out_dir, ec);  // its parents are followed: the user named them
+    std::string last = out_dir;
+    while (last.size() > 1 && last.back() == '/')
+        last.pop_back();  // "DIR/" would resolve a link at DIR
+    if (fs::is_symlink(last, ec)) {
+        throw ManifestMismatch(out_dir + " is a symbolic link; dock-sweep does not follow a link to its results "
+                                         "directory (nothing was changed; give --out the directory it points to)");
+    }
     if (ec || !fs::is_directory(out_dir))
         throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
-    lock_.reset(new DirLock(out_dir));
+    lock_.reset(new DirLock(last));
     const std::string manifest_path = (fs::path(out_dir) / kManifestFile).string();
     const std::string results = results_path();
     // Refuse links before anything moves.
@@ -111,11 +120,15 @@ void SweepDirectory::read_back(std::ostream* out) {
         scan_results(bytes, mapped ? mapped->size() : 0, kResultsFile, &work,
                      [&](const dock::run_result_t& r, std::size_t n, std::int64_t offset, std::int64_t len) {
                          kept.emplace_back(offset, len);
+                         if (r.outcome == static_cast<int8_t>(Outcome::LinkFault)) {
+                             ++state_.link_faults;  // not the law's result: the run is done again
+                             return;
+                         }
                          if (done_[n]) {
                              ++state_.duplicates;
                              return;
                          }
-                         done_[n] = 1;
+                         done_[n] = static_cast<unsigned char>(1 + r.outcome);  // done when the directory opened
                          ++state_.resumed;
                          ++state_.outcomes[r.outcome];
                      });
@@ -169,6 +182,9 @@ void SweepDirectory::read_back(std::ostream* out) {
     }
     if (state_.duplicates > 0 && out)
         *out << "dock-sweep: " << state_.duplicates << " duplicate events in " << results << " ignored\n";
+    if (state_.link_faults > 0 && out)
+        *out << "dock-sweep: " << state_.link_faults << " runs in " << results
+             << " ended by a PIL link fault (not the law's doing): run again\n";
 }
 
 SweepDirectory::~SweepDirectory() = default;
@@ -194,11 +210,13 @@ void SweepDirectory::append(const std::vector<dock::run_result_t>& results) {
         if (!problem.empty()) throw std::invalid_argument("result not appended: " + problem);
         positions.push_back(n);
     }
+    lock_->check_held();
     for (const dock::run_result_t& r : results)
         writer_->write(r);
     writer_->sync();
-    for (std::size_t n : positions)
-        done_[n] = 1;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (results[i].outcome != static_cast<int8_t>(Outcome::LinkFault)) done_[positions[i]] = kDoneNow;
+    }
 }
 
 std::vector<std::vector<unsigned char>> run_batch(const WorkList& work, const std::vector<std::size_t>& positions,
@@ -402,9 +420,17 @@ class Pool {
             try {
                 bool differs = false;
                 dock::run_result_t r = execute_(n, &differs);
-                std::lock_guard<std::mutex> g(mu_);
-                relog_mismatch += differs ? 1 : 0;
-                queue_.push_back(std::move(r));
+                const bool link_fault = r.outcome == static_cast<int8_t>(Outcome::LinkFault);
+                {
+                    std::lock_guard<std::mutex> g(mu_);
+                    relog_mismatch += differs ? 1 : 0;
+                    queue_.push_back(std::move(r));
+                }
+                if (link_fault) {  // written (a record, not done), then the sweep stops: docs/pil.md
+                    record_error("run " + to_string(work_.at(n).key) +
+                                 ": the PIL link or its emulator failed on every attempt (the lines above name each); "
+                                 "written as link_fault, which the next run of the same command runs again");
+                }
             } catch (const std::exception& e) {
                 record_error("run " + to_string(work_.at(n).key) + ": " + e.what());
             } catch (...) {
@@ -431,6 +457,23 @@ class Pool {
     std::size_t workers_left_ = 0;
     std::vector<dock::run_result_t> queue_;
 };
+
+// The positions whose logs write_logs_of_finished writes: the --log-run runs finished before this
+// call, and with --log-failures the failed runs finished before it that have no log yet.
+std::vector<std::size_t> finished_runs_to_log(const WorkList& work, const SweepDirectory& dir,
+                                              const SweepOptions& options, const std::set<RunKey>& logged) {
+    std::vector<std::size_t> out;
+    for (std::size_t n = 0; n < work.size(); ++n) {
+        const int outcome = dir.resumed_outcome(n);
+        if (outcome < 0) continue;
+        const RunKey key = work.at(n).key;
+        if (logged.count(key) != 0 || (options.log_failures && outcome != static_cast<int>(Outcome::Docked) &&
+                                       check_plain_file(dir.run_log_path(key)) == PathKind::Missing)) {
+            out.push_back(n);
+        }
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -459,20 +502,47 @@ SweepSummary run_sweep(const SweepRequest& request, const SweepOptions& options,
         *out << "dock-sweep: resuming " << options.out_dir << ": " << summary.resumed << " of " << summary.total
              << " runs already finished, " << pending << " to run\n";
     }
-    if ((!logged.empty() || options.log_failures) && pending > 0) {
-        std::error_code ec;
-        fs::create_directories(fs::path(options.out_dir) / "runs", ec);
-        if (ec) throw std::runtime_error(options.out_dir + "/runs: cannot create: " + ec.message());
+    if (!logged.empty() || options.log_failures) {
+        // per-run logs: DIR/runs, made here, never reached through a link, and the logs asked for
+        // by name checked before any run (sil/base/safe_write.hpp; OutputRefused: exit 3)
+        const OutputDir runs((fs::path(options.out_dir) / "runs").string());
+        for (const RunKey& k : logged)
+            runs.check(fs::path(dir.run_log_path(k)).filename().string());
     }
+    const unsigned threads = options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+    // the logs asked for of runs already finished: their results are in the log, only logs are written
+    const std::vector<std::size_t> relog = finished_runs_to_log(work, dir, options, logged);
     Pool pool(work, dir, options, make_execute(work, dir, options, logged, run));
     if (pending > 0) {
-        unsigned jobs = options.jobs != 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-        jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, pending));
+        const unsigned jobs = static_cast<unsigned>(std::min<std::size_t>(threads, pending));
         Progress progress(options, summary);
         pool.run(jobs, &summary, &progress);
         progress.print(true);
     }
     if (!pool.io_error.empty()) throw std::runtime_error(pool.io_error);
+    if (!relog.empty() && pool.run_error.empty() && (options.stop == nullptr || !options.stop->load())) {
+        if (out) {
+            *out << "dock-sweep: writing the event logs of " << relog.size()
+                 << " runs finished before (their results are in the results log already; only the logs are "
+                    "written, to "
+                 << (fs::path(options.out_dir) / "runs").string() << ")\n";
+        }
+        RerunForLogs how;
+        how.log_path = [&dir](const RunKey& k) { return dir.run_log_path(k); };
+        how.stored_outcome = [&dir](std::size_t n) { return dir.resumed_outcome(n); };
+        how.thread_init = options.thread_init;
+        how.thread_cleanup = options.thread_cleanup;
+        how.stop = options.stop;
+        how.jobs = threads;
+        const LogsOfFinished l = write_logs_of_finished(work, relog, run, how);
+        summary.logs_written = l.logged;
+        if (!l.error.empty()) pool.run_error = l.error;
+        if (l.differed > 0 && out) {
+            *out << "dock-sweep: warning: " << l.differed
+                 << " runs re-run for their event log ended with another outcome than the one in the results log "
+                    "(not deterministic?)\n";
+        }
+    }
     if (pool.relog_mismatch > 0 && out) {
         *out << "dock-sweep: warning: " << pool.relog_mismatch
              << " failed runs gave a different result when re-run for their event log (not deterministic?)\n";

@@ -29,6 +29,7 @@ using RunFunction = std::function<dock::run_result_t(const RunSpec&)>;
 struct DirectoryState {
     std::size_t resumed = 0;              ///< finished runs found in the results log
     std::size_t duplicates = 0;           ///< valid events of runs already seen (ignored)
+    std::size_t link_faults = 0;          ///< events of runs a PIL link fault ended (not done: run again)
     std::vector<DamagedRange> damaged;    ///< damaged ranges of the log, as read
     std::vector<std::string> set_aside;   ///< files the damaged bytes (or the old files) were copied / moved to
     std::int64_t cut_bytes = 0;           ///< bytes removed from results.lcmlog (all kept in set_aside)
@@ -54,6 +55,9 @@ class SweepDirectory {
     const DirectoryState& state() const { return state_; }
     /// True when work-list position n has a result in the log.
     bool done(std::size_t n) const { return done_[n] != 0; }
+    /// The outcome code of position n when its result was in the log as the directory opened,
+    /// else -1 (not done, or done since by append()).
+    int resumed_outcome(std::size_t n) const { return done_[n] != 0 && done_[n] != kDoneNow ? done_[n] - 1 : -1; }
     /// The positions without a result, in work-list order (at most `limit` of them).
     std::vector<std::size_t> missing(std::size_t limit = static_cast<std::size_t>(-1)) const;
     /// Appends results (each checked like a result read back, and against the work list) and
@@ -65,6 +69,8 @@ class SweepDirectory {
 
   private:
     void read_back(std::ostream* log);  // scan, refuse or repair results.lcmlog, fill state_ / done_
+
+    static constexpr unsigned char kDoneNow = 0xFF;  // done_: 0 missing, 1 + outcome when opened, kDoneNow appended
 
     std::string dir_;
     const WorkList& work_;
@@ -105,6 +111,7 @@ struct SweepSummary {
     double runs_per_s = 0.0;              ///< executed / wall_time_s
     std::map<int, std::size_t> outcomes;  ///< outcome code -> count over all finished runs
     bool stopped = false;                 ///< stopped early by options.stop
+    std::size_t logs_written = 0;         ///< event logs of runs finished before this call (--log-run, --log-failures)
     std::string error;                    ///< first run-function error (the sweep stops on it)
 };
 

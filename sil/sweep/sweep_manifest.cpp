@@ -114,6 +114,8 @@ int json_nesting_depth(const std::string& t) {
     return deepest;
 }
 
+const char* software_version() { return SIL_SWEEP_VERSION; }
+
 std::string manifest_json(const SweepRequest& r) {
     std::vector<std::string> names;
     for (int m : r.method_ids)
@@ -138,6 +140,7 @@ std::string manifest_json(const SweepRequest& r) {
     j["law_settings"] = settings_list(r);
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
+    if (r.guidance == "pil") j["pil_firmware_sha256"] = r.pil_firmware_sha256;  // host manifests: no key
     j["run_count"] = r.run_count();
     j["results_log"] = "results.lcmlog";
     j["results_channel"] = kResultsChannel;
@@ -209,6 +212,13 @@ SweepRequest parse_manifest(const std::string& text) {
     r.station_estimate = string_of(doc, "station_estimate");
     // "guidance" came after the first version-2 manifests: absent means the host library
     r.guidance = doc.contains("guidance") ? string_of(doc, "guidance") : std::string("host");
+    // the firmware's identity (a PIL manifest before it: none recorded, so no request matches it)
+    if (doc.contains("pil_firmware_sha256")) {
+        r.pil_firmware_sha256 = string_of(doc, "pil_firmware_sha256");
+        const bool hex = r.pil_firmware_sha256.size() == 64 &&
+                         r.pil_firmware_sha256.find_first_not_of("0123456789abcdef") == std::string::npos;
+        if (!hex || r.guidance != "pil") fail("\"pil_firmware_sha256\" is not 64 hex digits of a \"pil\" sweep");
+    }
     try {
         validate_request(r);
     } catch (const std::invalid_argument& e) {
@@ -272,6 +282,11 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         d.push_back("station estimate: manifest " + a.station_estimate + ", request " + b.station_estimate);
     }
     if (a.guidance != b.guidance) d.push_back("guidance: manifest " + a.guidance + ", request " + b.guidance);
+    if (a.guidance == b.guidance && a.pil_firmware_sha256 != b.pil_firmware_sha256) {
+        const auto id = [](const std::string& h) { return h.empty() ? std::string("(none recorded)") : h; };
+        d.push_back("PIL firmware (SHA-256): manifest " + id(a.pil_firmware_sha256) + ", request " +
+                    id(b.pil_firmware_sha256));
+    }
     return d;
 }
 

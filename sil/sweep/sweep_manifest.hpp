@@ -13,8 +13,11 @@
 
 namespace sil {
 
-constexpr int kManifestVersion = 2;                 ///< this layout
-constexpr int kResultSchemaVersion = 2;             ///< run_result_t schema of the results log
+constexpr int kManifestVersion = 2;      ///< this layout
+constexpr int kResultSchemaVersion = 2;  ///< run_result_t schema of the results log
+
+/// The software's version (the project's, from CMake), as the manifest's "software_version".
+const char* software_version();
 constexpr std::size_t kMaxManifestBytes = 1 << 20;  ///< a longer manifest.json is refused unread
 constexpr int kMaxManifestDepth = 16;               ///< deepest nesting of arrays / objects accepted (ours: 2)
 

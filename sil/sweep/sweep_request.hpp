@@ -54,6 +54,7 @@ struct SweepRequest {
         "fixes";  ///< Levels 2/3 station position source: "fixes", "fixes-gated" or "filtered"
     std::string guidance =
         "host";  ///< where the laws run: "host" (libdock in the bench) or "pil" (the firmware, docs/pil.md)
+    std::string pil_firmware_sha256;  ///< guidance "pil": the firmware image's identity (SHA-256, hex); else empty
 
     std::size_t grid_size() const { return currents_u_mps.size() * currents_v_mps.size(); }
     /// levels x methods x grid x trials (saturates at SIZE_MAX instead of wrapping).

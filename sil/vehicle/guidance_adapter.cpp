@@ -131,7 +131,7 @@ void GuidanceAdapter::reset() {
         try {
             (void)impl_->pil->reset();
         } catch (const PilError& e) {
-            throw GuidanceFault(e.what());
+            throw GuidanceFault(e.what(), pil_failure_is_link(e.failure()));
         }
     }
 }
@@ -146,7 +146,7 @@ dock::guidance_ref_t GuidanceAdapter::step(const dock::nav_estimate_t& nav) {
             out = dock_output_t{r.heading_ref_rad, r.surge_ref_mps, r.mode, r.flags};
             st = static_cast<dock_status_t>(r.status);
         } catch (const PilError& e) {
-            throw GuidanceFault(e.what());
+            throw GuidanceFault(e.what(), pil_failure_is_link(e.failure()));
         }
     } else {
         st = dock_law_step(&impl_->state, &impl_->params, &in, &out);

@@ -29,11 +29,16 @@ struct GuidanceConfig {
     PilEndpoint pil;                       ///< processor-in-the-loop: when pil.enabled(), the law runs on the firmware
 };
 
-/// A processor-in-the-loop link or firmware failure during a step (the run's outcome is
-/// guidance_fault); what() names it in one line.
+/// A processor-in-the-loop failure during a step; what() names it in one line. link(): the link
+/// or the emulator failed (the run's outcome is link_fault), else the law on the target did
+/// (guidance_fault).
 class GuidanceFault : public std::runtime_error {
   public:
-    using std::runtime_error::runtime_error;
+    GuidanceFault(const std::string& what, bool link) : std::runtime_error(what), link_(link) {}
+    bool link() const { return link_; }
+
+  private:
+    bool link_ = false;
 };
 
 class GuidanceAdapter {

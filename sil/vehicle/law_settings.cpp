@@ -91,23 +91,35 @@ std::vector<LawParamInfo> law_param_table(int method_id) {
 }
 
 LawSetting parse_law_setting(const std::string& text) {
+    // What the messages echo of the input: at most kShownBytes of each part, bytes outside
+    // printable ASCII as \xNN (a 100 kB name was echoed whole, control bytes included).
+    constexpr std::size_t kShownBytes = 64;
+    const auto shown = [](const std::string& s) { return quoted_for_message(s, kShownBytes); };
     const std::size_t dot = text.find('.');
     const std::size_t eq = text.find('=');
     if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
-        throw std::invalid_argument("'" + text + "' is not METHOD.PARAM=VALUE (e.g. pure-pursuit.lookahead_m=5)");
+        throw std::invalid_argument("'" + shown(text) +
+                                    "' is not METHOD.PARAM=VALUE (e.g. pure-pursuit.lookahead_m=5)");
     }
     const std::string method = trim(text.substr(0, dot));
     const std::string param = trim(text.substr(dot + 1, eq - dot - 1));
     const std::string value = trim(text.substr(eq + 1));
     LawSetting s;
-    s.method_id = method_id(method);  // throws, listing the methods
+    try {
+        s.method_id = method_id(method);  // throws, listing the methods
+    } catch (const std::invalid_argument& e) {
+        std::string msg = e.what();  // the name it quotes, shown as the others
+        const std::size_t at = msg.find("'" + method + "'");
+        if (at != std::string::npos) msg.replace(at, method.size() + 2, "'" + shown(method) + "'");
+        throw std::invalid_argument(msg);
+    }
     const Table t = table_of(s.method_id);
     if (dock_law_param_find(static_cast<dock_method_t>(s.method_id), param.c_str(), &s.index) != DOCK_OK) {
         std::string names;
         for (std::uint32_t i = 1; i < t.count; ++i)
             names += (i > 1 ? " " : "") + text_or(t.rows[i].name, "?");
-        throw std::invalid_argument("method " + method + " has no parameter '" + param + "' (parameters: " + names +
-                                    ")");
+        throw std::invalid_argument("method " + method + " has no parameter '" + shown(param) +
+                                    "' (parameters: " + names + ")");
     }
     const dock_param_desc_t& row = t.rows[s.index];
     if (s.index == 0) {
@@ -128,11 +140,13 @@ LawSetting parse_law_setting(const std::string& text) {
             ok = true;
         }
     } else {
-        ok = parse_double(value, &v) && std::fabs(v) <= static_cast<double>(DOCK_PARAM_MAX_FINITE);
+        ok = parse_double(value, &v);  // a finite number: 1e308 and FLT_MAX are numbers, out of range below
     }
     const auto f = static_cast<float>(v);
-    if (!ok || !(f >= row.min_value && f <= row.max_value)) {
-        throw std::invalid_argument(method + "." + param + "=" + value + ": " +
+    const bool in_range =
+        std::fabs(v) <= static_cast<double>(DOCK_PARAM_MAX_FINITE) && f >= row.min_value && f <= row.max_value;
+    if (!ok || !in_range) {
+        throw std::invalid_argument(method + "." + param + "=" + shown(value) + ": " +
                                     (ok ? "outside the allowed range" : "not a valid value") + "; " + describe(row));
     }
     s.value = f;

@@ -88,7 +88,8 @@ def parse_payload(p):
 
 METHODS = {1: b"pure-pursuit", 2: b"pgcc", 3: b"cross-track", 4: b"fuzzy", 5: b"touchdown", 6: b"sideslip",
            7: b"sliding-path"}
-OUTCOMES = {0: b"docked", 1: b"missed", 2: b"timeout", 3: b"stuck", 4: b"diverged", 5: b"guidance_fault"}
+OUTCOMES = {0: b"docked", 1: b"missed", 2: b"timeout", 3: b"stuck", 4: b"diverged", 5: b"guidance_fault",
+            6: b"link_fault"}
 
 
 def contract_valid(v, m):

@@ -1,15 +1,23 @@
 """The processor-in-the-loop options of the two programs (docs/pil.md).
 
-usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR
+usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE
 Checks:
   - dock-sim --help and dock-sweep --help list --pil;
   - dock-sim --pil: exit 0, the summary line equal to the host run's but for wall_time, and a
     "pil:" line with the step count, instructions per step and the stack figures;
   - dock-sim --pil=/nonexistent/image.elf: a usage error (exit 2) naming the image;
   - dock-sweep --pil over 4 runs and the same sweep on the host: every result with the same
-    identity and outcome, entrance values within 1e-6.
+    identity and outcome, entrance values within 1e-6;
+  - an image that is not an ARM ELF executable (a text file, a directory) refused by both programs
+    before any run (exit 2, nothing created; it ran every run as guidance_fault);
+  - the PIL sweep's manifest records the image's SHA-256 (checked with hashlib), and a resume with
+    another image is refused naming both digests (exit 3, nothing changed; it ran nothing and
+    called the sweep finished);
+  - dock-sim --pil FIRMWARE --log FIRMWARE (the log over its input, directly or as a hard link):
+    refused, exit 2, the image unchanged.
 Exit 0 on success, 1 with a message otherwise.
 """
+import hashlib
 import os
 import re
 import shutil
@@ -40,9 +48,9 @@ def results(path, run_result_t, lcm):
 
 
 def main():
-    if len(sys.argv) != 5:
-        fail("usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR")
-    dock_sim, dock_sweep, types_dir, work = sys.argv[1:]
+    if len(sys.argv) != 6:
+        fail("usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE")
+    dock_sim, dock_sweep, types_dir, work, firmware = sys.argv[1:]
     sys.path.insert(0, types_dir)
     import lcm
     from dock import run_result_t
@@ -83,6 +91,8 @@ def main():
         if s.returncode != 0:
             fail("dock-sweep (%s) exit %d: %s" % (kind, s.returncode, s.stderr))
         sweeps[kind] = results(os.path.join(out, "results.lcmlog"), run_result_t, lcm)
+        if kind == "pil":
+            check_firmware_identity(dock_sweep, cmd, out, firmware, work)
         shutil.rmtree(out, ignore_errors=True)
     if len(sweeps["host"]) != 4 or sorted(sweeps["host"]) != sorted(sweeps["pil"]):
         fail("sweeps hold different runs: %s / %s" % (sorted(sweeps["host"]), sorted(sweeps["pil"])))
@@ -94,8 +104,76 @@ def main():
         for f in fields:
             if abs(getattr(a, f) - getattr(b, f)) > TOL:
                 fail("run %s: %s %r on the host, %r in PIL" % (key, f, getattr(a, f), getattr(b, f)))
-    print("pil_cli.py: dock-sim --pil and dock-sweep --pil agree with the host (%d sweep runs)" % len(sweeps["pil"]))
+    check_images_refused(dock_sim, dock_sweep, args, work)
+    check_log_over_the_firmware(dock_sim, args, firmware, work)
+    print("pil_cli.py: dock-sim --pil and dock-sweep --pil agree with the host (%d sweep runs); images, the "
+          "firmware's identity and the log over the firmware refused as they must be" % len(sweeps["pil"]))
     return 0
+
+
+def snapshot(d):
+    return {n: open(os.path.join(d, n), "rb").read() for n in sorted(os.listdir(d))
+            if os.path.isfile(os.path.join(d, n)) and n != ".dock-sweep.lock"}
+
+
+def check_firmware_identity(dock_sweep, cmd, out, firmware, work):
+    import json
+    manifest = json.load(open(os.path.join(out, "manifest.json")))
+    want = hashlib.sha256(open(firmware, "rb").read()).hexdigest()
+    if manifest.get("guidance") != "pil" or manifest.get("pil_firmware_sha256") != want:
+        fail("the PIL manifest records %r, %r; the image's SHA-256 is %s" % (manifest.get("guidance"),
+                                                                           manifest.get("pil_firmware_sha256"), want))
+    other = os.path.join(work, "pil_cli_other_%d.elf" % os.getpid())
+    shutil.copyfile(firmware, other)
+    with open(other, "ab") as fh:            # still an ARM ELF executable: another identity
+        fh.write(b"\0")
+    before = snapshot(out)
+    s = run(cmd + ["--pil=" + other])
+    os.remove(other)
+    theirs = hashlib.sha256(open(firmware, "rb").read() + b"\0").hexdigest()
+    if s.returncode != 3 or ("PIL firmware (SHA-256): manifest %s, request %s" % (want, theirs)) not in s.stderr:
+        fail("resume with another image: exit %d, %s" % (s.returncode, s.stderr))
+    if snapshot(out) != before:
+        fail("resume with another image changed the directory")
+
+
+def check_images_refused(dock_sim, dock_sweep, sim_args, work):
+    text = os.path.join(work, "pil_cli_notelf_%d.elf" % os.getpid())
+    with open(text, "w") as fh:
+        fh.write("not an ELF file\n")
+    d = os.path.join(work, "pil_cli_imgdir_%d" % os.getpid())
+    os.makedirs(d, exist_ok=True)
+    try:
+        for image, why in ((text, "is not an ELF file"), (d, "is a directory")):
+            out = os.path.join(work, "pil_cli_never_%d" % os.getpid())
+            s = run([dock_sweep, "--out", out, "--trials", "1", "--levels", "1", "--methods", "pgcc", "--grid", "0",
+                     "--start", "-60,0,0", "--pil=" + image])
+            if s.returncode != 2 or why not in s.stderr or os.path.exists(out):
+                fail("dock-sweep --pil=%s: exit %d, %s" % (image, s.returncode, s.stderr))
+            s = run(sim_args + ["--pil=" + image])
+            if s.returncode != 2 or why not in s.stderr:
+                fail("dock-sim --pil=%s: exit %d, %s" % (image, s.returncode, s.stderr))
+    finally:
+        os.remove(text)
+        os.rmdir(d)
+
+
+def check_log_over_the_firmware(dock_sim, sim_args, firmware, work):
+    image = os.path.join(work, "pil_cli_fw_%d.elf" % os.getpid())
+    shutil.copyfile(firmware, image)
+    link = image + ".lcmlog"
+    os.link(image, link)
+    data = open(image, "rb").read()
+    try:
+        for log in (image, link):
+            s = run(sim_args + ["--pil=" + image, "--log", log])
+            if s.returncode != 2 or "is one of this program's inputs" not in s.stderr:
+                fail("dock-sim --pil %s --log %s: exit %d, %s" % (image, log, s.returncode, s.stderr))
+        if open(image, "rb").read() != data:
+            fail("dock-sim --log over its firmware changed the image")
+    finally:
+        os.remove(link)
+        os.remove(image)
 
 
 if __name__ == "__main__":

@@ -304,14 +304,19 @@ END_TEST
 
 START_TEST(test_garbage_image)
 {
-    // Not an ELF: QEMU loads it as a raw image, whose "vector table" sends the core nowhere; the
-    // link gives up after the start-up time.
+    // Not an ELF: refused before QEMU starts (QEMU would load it as a raw image whose "vector
+    // table" sends the core nowhere, and the link gave up only after the start-up time; a sweep
+    // recorded every run so).
     char path[] = "/tmp/pil_bad_image_XXXXXX";
     const int fd = mkstemp(path);
     ck_assert_int_ge(fd, 0);
     ck_assert_int_eq(write(fd, "not an ELF file\n", 16), 16);
     close(fd);
-    expect_no_hello(path);
+    sil::PilEndpoint ep = endpoint();
+    ep.firmware_path = path;
+    const std::string what = expect_failure([&] { sil::PilLink link(ep); }, sil::PilFailure::Startup, 0.5);
+    ck_assert_msg(what.find("is not an ELF file") != std::string::npos, "%s", what.c_str());
+    expect_no_children();
     unlink(path);
 }
 END_TEST

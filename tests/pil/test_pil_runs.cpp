@@ -3,15 +3,21 @@
 //   level1  every law at Level 1 with no current and with a 0.3 m/s cross current
 //   level2  every law at Level 2 with a (0.2, -0.2) m/s current, trial 0 and 1 for two laws
 //   faults  a firmware that stops answering, hard-faults or corrupts a reply mid-run: the run ends
-//           as guidance_fault within the reply timeout, with its result filled and no QEMU left
+//           within the reply timeout, with its result filled and no QEMU left, as the law's
+//           guidance_fault for the hard fault and as link_fault for the silent or corrupted link
 // Starts are short (-60, 0, 0) to keep the set at about a minute per group on CI's 2 cores.
 // PIL and host must agree on the outcome and on whether each section was crossed; the entrance
 // values (section crossing positions, headings, courses, crab angles, speeds, times) within
 // 1e-6 (m, rad, m/s, s). The firmware's libm (newlib) and the host's (glibc) differ by one ulp on
 // some sinf/cosf/atan2f arguments, so a few guidance steps differ in their last bit
 // (docs/pil.md, "Agreement"); the results of most runs are bit-identical, and the test counts them.
+// What is asserted of the bits: a PIL run is deterministic (QEMU's -icount makes the guest's
+// instruction count its clock, and the firmware reads no other input), so the first case of each
+// set run again in PIL gives the same result bit for bit; a host / PIL difference can therefore
+// only come from the two libms, never from the link or the emulation.
 // usage: test_pil_runs FIRMWARE QEMU level1|level2|faults
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -152,6 +158,20 @@ void run_cases(const std::vector<Case>& cases)
     std::printf("  %d runs: same outcome in all, %d bit-identical results, largest entrance difference %.3g (%s); "
                 "wall time %.3f s host, %.2f s PIL\n",
                 static_cast<int>(cases.size()), identical, worst, worst_field, host_wall, pil_wall);
+    // determinism of PIL itself: the first case again, bit for bit (wall time aside)
+    sil::RunSpec again = spec_of(cases.front());
+    again.pil = endpoint();
+    sil::RunSpec first = again;
+    first.pil = endpoint();
+    const dock::run_result_t a = sil::run_one(first);
+    const dock::run_result_t b = sil::run_one(again);
+    ck_assert_msg(same_result(a, b), "a PIL run repeated gave another result (the emulation is not deterministic)");
+    ck_assert_uint_eq(first.pil.report->steps, again.pil.report->steps);
+    // (the SysTick totals of the two are not always equal: 665,709 and 665,707 ticks of a Level 1
+    // run here, a few ticks of the timer's reads; docs/pil.md)
+    std::printf("  repeated in PIL: bit-identical; SysTick totals %llu and %llu\n",
+                static_cast<unsigned long long>(first.pil.report->counts_sum),
+                static_cast<unsigned long long>(again.pil.report->counts_sum));
     int status = 0;
     errno = 0;
     ck_assert_int_eq(waitpid(-1, &status, WNOHANG), -1); // no QEMU left
@@ -186,7 +206,7 @@ START_TEST(test_level2)
 END_TEST
 
 // A run whose firmware fails after 20 guidance steps (2 s of simulated time).
-void fault_run(std::uint8_t fault, const char* expect_text)
+void fault_run(std::uint8_t fault, const char* expect_text, sil::Outcome want)
 {
     sil::RunSpec spec = spec_of({3, 1, 0.0, 0.3, 0});
     spec.pil = endpoint();
@@ -197,8 +217,8 @@ void fault_run(std::uint8_t fault, const char* expect_text)
     const dock::run_result_t r = sil::run_one(spec);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const sil::PilReport& rep = *spec.pil.report;
-    ck_assert_int_eq(r.outcome, static_cast<int>(sil::Outcome::GuidanceFault));
-    ck_assert_str_eq(r.outcome_name.c_str(), "guidance_fault");
+    ck_assert_int_eq(r.outcome, static_cast<int>(want));
+    ck_assert_str_eq(r.outcome_name.c_str(), sil::outcome_name(want).c_str());
     ck_assert_uint_eq(rep.steps, 20);
     // 20 answered steps at 10 Hz: the 21st guidance tick, at t = 2.0 s, fails
     ck_assert_double_eq_tol(r.sim_time_s, 2.0, 1e-9);
@@ -206,8 +226,8 @@ void fault_run(std::uint8_t fault, const char* expect_text)
     ck_assert_msg(rep.fault.find(expect_text) != std::string::npos, "fault text '%s' lacks '%s'", rep.fault.c_str(),
                   expect_text);
     ck_assert_double_lt(wall, 0.4 + 3.0);
-    std::printf("  injected fault %u: guidance_fault at t = %.1f s after %.3f s wall: %s\n", fault, r.sim_time_s, wall,
-                rep.fault.c_str());
+    std::printf("  injected fault %u: %s at t = %.1f s after %.3f s wall: %s\n", fault, r.outcome_name.c_str(),
+                r.sim_time_s, wall, rep.fault.c_str());
     int status = 0;
     errno = 0;
     ck_assert_int_eq(waitpid(-1, &status, WNOHANG), -1);
@@ -216,19 +236,19 @@ void fault_run(std::uint8_t fault, const char* expect_text)
 
 START_TEST(test_fault_hang)
 {
-    fault_run(PIL_FAULT_HANG, "no reply to STEP #24 within 400 ms");
+    fault_run(PIL_FAULT_HANG, "no reply to STEP #24 within 400 ms", sil::Outcome::LinkFault);
 }
 END_TEST
 
 START_TEST(test_fault_hardfault)
 {
-    fault_run(PIL_FAULT_HARDFAULT, "UNDEFINSTR");
+    fault_run(PIL_FAULT_HARDFAULT, "UNDEFINSTR", sil::Outcome::GuidanceFault); // the law's: the target faulted
 }
 END_TEST
 
 START_TEST(test_fault_corrupt)
 {
-    fault_run(PIL_FAULT_CORRUPT_REPLY, "bad CRC");
+    fault_run(PIL_FAULT_CORRUPT_REPLY, "bad CRC", sil::Outcome::LinkFault);
 }
 END_TEST
 
@@ -245,6 +265,30 @@ START_TEST(test_bad_endpoint_before_the_run)
         refused = std::string(e.what()).find("/nonexistent/dock-pil.elf") != std::string::npos;
     }
     ck_assert(refused);
+    // a directory, a file that is not ELF, an ELF object for another machine: refused before the
+    // run too (--pil=notelf.elf ran every run and recorded each as guidance_fault)
+    char tmpl[] = "/tmp/pil_images.XXXXXX";
+    ck_assert_ptr_nonnull(mkdtemp(tmpl));
+    const std::string d = tmpl;
+    const std::string text = d + "/notelf.elf";
+    std::FILE* f = std::fopen(text.c_str(), "w");
+    std::fputs("not an ELF file at all\n", f);
+    std::fclose(f);
+    // this test program itself: an ELF executable, 64-bit, for x86-64
+    const std::string self = "/proc/self/exe";
+    for (const auto& [path, why] : std::vector<std::pair<std::string, std::string>>{
+             {d, "is a directory"}, {text, "is not an ELF file"}, {self, "is not a 32-bit little-endian ELF file"}}) {
+        spec.pil.firmware_path = path;
+        std::string msg;
+        try {
+            (void)sil::run_one(spec);
+        } catch (const std::invalid_argument& e) {
+            msg = e.what();
+        }
+        ck_assert_msg(msg.find(why) != std::string::npos, "%s: '%s'", path.c_str(), msg.c_str());
+    }
+    std::remove(text.c_str());
+    ::rmdir(d.c_str());
 }
 END_TEST
 

@@ -16,7 +16,7 @@ from libdock_tools._lcm import dock  # noqa: E402
 
 METHODS = {1: "pure-pursuit", 2: "pgcc", 3: "cross-track", 4: "fuzzy", 5: "touchdown", 6: "sideslip",
            7: "sliding-path"}
-OUTCOMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
+OUTCOMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault", 6: "link_fault"}
 
 
 def result_msg(**kw):

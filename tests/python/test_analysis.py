@@ -178,6 +178,26 @@ def test_summary_drops_duplicates_keeping_the_last():
     assert s.runs[0, 0] == 1
 
 
+def test_link_faults_are_counted_not_scored():
+    """A run a PIL link fault ended (outcome 6) is not the law's: counted, left out of g and the score;
+    its run done again (a later event) is scored. Grid u = {0}, v = {0, 0.1}, one trial:
+    v = 0: a link fault, then the run again, ideal (g = 1); v = 0.1: a link fault only (no result):
+    g_bar = (1, nan) -> score (0.05 * 1) / 0.1 = 0.5 (a missing point counts as a failure)."""
+    ideal = dict(mouth_nose_y_m=0.0, mouth_heading_rad=0.0)
+    link = dict(outcome=6, mouth_crossed=0, throat_crossed=0)
+    msgs = [result_msg(current_x_mps=0.0, current_y_mps=0.0, **link),
+            result_msg(current_x_mps=0.0, current_y_mps=0.1, **link),
+            result_msg(current_x_mps=0.0, current_y_mps=0.0, **ideal)]
+    s = summarise(to_structured(msgs, dock.run_result_t), {"currents_u_mps": [0.0], "currents_v_mps": [0.0, 0.1],
+                                                           "trials": 1})
+    assert s.gbar[0, 0, 0].tolist()[0] == 1.0 and math.isnan(s.gbar[0, 0, 0, 1])
+    assert s.score[0, 0] == pytest.approx(0.5)
+    assert s.runs[0, 0] == 1 and s.duplicates == 0
+    names = s.count_names
+    assert s.counts[0, 0, names.index("link_fault")] == 2 and s.counts[0, 0, names.index("docked")] == 1
+    assert any("2 runs ended by a PIL link fault" in n for n in s.notes)
+
+
 # Hand-computed crossings in the survey reading (docs/scoring.md). The nose meets the mouth plane
 # x = -0.7 m; {B} (the CG) is 0.8 m behind it along the heading. A current towards +y, so the crab
 # angle that holds a line points the nose to -y: heading psi = -10 deg = -0.1745329 rad,

@@ -315,4 +315,4 @@ def test_outcome_7_is_not_scored(tmp_path):
     shutil.copy(os.path.join(CONTRACT, "outcome-7-middle.events"), d / "results.lcmlog")
     cp = _cli("score", "--json", str(d))
     assert cp.returncode == 0, cp.stderr
-    assert '"runs": 15' in cp.stdout and "outcome code 7 is not 0..5 at byte" in cp.stderr
+    assert '"runs": 15' in cp.stdout and "outcome code 7 is not 0..6 at byte" in cp.stderr

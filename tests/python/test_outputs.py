@@ -24,8 +24,9 @@ def test_summary_of_the_small_sweep(small_sweep):
     # every per-trial map is all ones (pure-pursuit) or all -1 (pgcc): scores 1, 1 and 0, 0; std 0
     assert s.score_mean[0].tolist() == pytest.approx([1.0, 0.0])
     assert s.score_std[0].tolist() == pytest.approx([0.0, 0.0])
-    assert s.counts[0, 0].tolist() == [18, 0, 0, 0, 0, 0, 0]
-    assert s.counts[0, 1].tolist() == [0, 0, 18, 0, 0, 0, 0]
+    # docked missed timeout stuck diverged guidance_fault link_fault other
+    assert s.counts[0, 0].tolist() == [18, 0, 0, 0, 0, 0, 0, 0]
+    assert s.counts[0, 1].tolist() == [0, 0, 18, 0, 0, 0, 0, 0]
     # m_l = m_T + M|v1| - M|v2| = 5 + 52 * 1.0 - 52 * 0.8 = 5 + 52 - 41.6 = 15.4 N s
     assert s.mean_m_l[0, 0] == pytest.approx(15.4)
     assert np.isnan(s.mean_m_l[0, 1])

@@ -1,7 +1,8 @@
 // A fast, deterministic stand-in for sil::run_one, used by the sweep tests (test_sweep.cpp and the
 // dock-sweep-fake program of the kill/resume script). Every field is a function of the spec,
 // except wall_time_s (measured, like the real one). With spec.log_path set it writes a one-event
-// LCM log there, so that the per-run log options can be checked.
+// LCM log there through the run's own log writer (sil::EventLogWriter, under the write rule), so
+// that the per-run log options can be checked.
 #pragma once
 
 #include <chrono>
@@ -14,6 +15,7 @@
 
 #include <lcm/eventlog.h>
 
+#include "sil/messaging/event_log.hpp"
 #include "sil/run/outcome.hpp"
 #include "sil/run/run.hpp"
 #include "sil/sweep/sweep_request.hpp"
@@ -81,19 +83,15 @@ inline dock::run_result_t fake_run(const sil::RunSpec& s) {
     r.final_y_m = static_cast<double>(static_cast<int>((h >> 24) % 2001u) - 1000) * 1e-3;
     r.final_heading_rad = static_cast<double>(static_cast<int>((h >> 36) % 2001u) - 1000) * 1e-4;
     if (!s.log_path.empty()) {
-        lcm_eventlog_t* log = lcm_eventlog_create(s.log_path.c_str(), "w");
-        if (log == nullptr) throw std::runtime_error("fake_run: cannot write " + s.log_path);
+        sil::EventLogWriter log(s.log_path, {s.pil.firmware_path});
         std::vector<unsigned char> buf(static_cast<std::size_t>(r.getEncodedSize()));
         r.encode(buf.data(), 0, static_cast<int>(buf.size()));
-        std::string channel = "RUN_RESULT";
-        lcm_eventlog_event_t ev{};
-        ev.timestamp = static_cast<int64_t>(r.sim_time_s * 1e6);
-        ev.channellen = static_cast<int32_t>(channel.size());
-        ev.datalen = static_cast<int32_t>(buf.size());
-        ev.channel = channel.data();
-        ev.data = buf.data();
-        lcm_eventlog_write_event(log, &ev);
-        lcm_eventlog_destroy(log);
+        lcm::ReceiveBuffer rb{};
+        rb.data = buf.data();
+        rb.data_size = static_cast<std::uint32_t>(buf.size());
+        log.set_time(static_cast<int64_t>(r.sim_time_s * 1e6));
+        log.on_event(&rb, "RUN_RESULT");
+        log.finish();
     }
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + 1e-9;
     return r;

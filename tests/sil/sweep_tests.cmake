@@ -5,6 +5,11 @@ sil_add_check_test(test_sweep "${CMAKE_CURRENT_LIST_DIR}/test_sweep.cpp")
 target_link_libraries(test_sweep PRIVATE sil_cli nlohmann_json::nlohmann_json)
 target_include_directories(test_sweep PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
 set_tests_properties(sil.test_sweep PROPERTIES TIMEOUT 300)
+# test_sweep_rules: the write rule at every output path, the lock, write errors, link faults, the
+# logs of finished runs, empty values (the fake run function).
+sil_add_check_test(test_sweep_rules "${CMAKE_CURRENT_LIST_DIR}/test_sweep_rules.cpp")
+target_link_libraries(test_sweep_rules PRIVATE sil_cli)
+target_include_directories(test_sweep_rules PRIVATE "${CMAKE_CURRENT_LIST_DIR}" "${PROJECT_SOURCE_DIR}/sil/apps")
 
 # The kill/resume script: SIGKILL a sweep half-way, tear its last event, resume, and compare the
 # result set with an uninterrupted sweep. Against the fake program (always) and the real

@@ -1,11 +1,13 @@
 // Check suite of the dock-sim command line: runs the real binary (path in argv[1], given by
 // ctest) with good and bad options and checks the exit codes and messages.
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <check.h>
 
@@ -71,6 +73,13 @@ START_TEST(test_usage_errors) {
          "lookahead_m=nan: not a valid value; lookahead_m (range 0 (exclusive) .. 1e+05 m, default 5.5)"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=inf", "lookahead_m=inf: not a valid value"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=5x", "lookahead_m=5x: not a valid value"},
+        // 1e308 and FLT_MAX are numbers: out of range (they were "not a valid value")
+        {"--method pure-pursuit --set pure-pursuit.lookahead_m=1e308",
+         "lookahead_m=1e308: outside the allowed range; lookahead_m (range 0 (exclusive) .. 1e+05 m"},
+        {"--method pure-pursuit --set pure-pursuit.lookahead_m=3.4028235e38",
+         "lookahead_m=3.4028235e38: outside the allowed range"},
+        {"--list-params ''", "--list-params: unknown method ''"},
+        {"--method ''", "--method: an empty name"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=-1",
          "lookahead_m=-1: outside the allowed range; lookahead_m (range 0 (exclusive) .. 1e+05 m"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=200000", "outside the allowed range"},
@@ -96,9 +105,11 @@ START_TEST(test_run_failures) {
     Result r = run("--method pgcc --start -1,0,0");
     ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
     ck_assert(contains(r.output, "invalid scenario"));
-    r = run("--method pgcc --start -20,0,0 --log /nonexistent-dir/run.lcmlog");
-    ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
-    ck_assert(contains(r.output, "cannot open event log"));
+    const std::string absent = "/tmp/dock_sim_cli_absent_" + std::to_string(getpid());
+    r = run("--method pgcc --start -20,0,0 --log " + absent + "/run.lcmlog");  // refused before the run
+    ck_assert_msg(r.code == 2, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(contains(r.output, "--log: " + absent + ": no such directory"));
+    ck_assert(access(absent.c_str(), F_OK) != 0);  // not made
     r = run("--method pgcc --dock-speed 3");
     ck_assert_msg(r.code == 3, "exit %d: %s", r.code, r.output.c_str());
     // Defect 5: the run's own start rule, checked before the run (nose 0.5 m in front of the mouth)
@@ -125,6 +136,90 @@ START_TEST(test_run_failures) {
     ck_assert_msg(r.code == 3 && contains(r.output, "time limit 36001 s exceeds the cap"), "exit %d: %s", r.code,
                   r.output.c_str());
     ck_assert(access(log.c_str(), F_OK) != 0);
+}
+END_TEST
+
+// What a message echoes of a --set is capped (64 bytes of each part) and its control bytes quoted:
+// a 100 kB name or value was echoed whole.
+START_TEST(test_set_messages_capped) {
+    const std::string big(100000, 'x');
+    for (const std::string& arg :
+         std::vector<std::string>{"pure-pursuit." + big + "=1", "pure-pursuit.lookahead_m=" + big, big + ".a=1",
+                                  "pure-pursuit.lookahead_m=\x1b[2J7"}) {
+        const Result r = run("--method pure-pursuit --set '" + arg + "'");
+        ck_assert_msg(r.code == 2, "exit %d", r.code);
+        ck_assert_msg(r.output.size() < 600, "%zu bytes of message", r.output.size());
+        ck_assert(r.output.find('\x1b') == std::string::npos);
+    }
+    const Result r = run("--method pure-pursuit --set 'pure-pursuit.lookahead_m=" + big + "'");
+    ck_assert_msg(contains(r.output, "lookahead_m=" + std::string(64, 'x') + "... (100000 bytes): not a valid value"),
+                  "%s", r.output.c_str());
+    const Result e = run("--method pure-pursuit --set 'pure-pursuit.lookahead_m=\x1b[2J7'");  // a real ESC byte
+    ck_assert_msg(contains(e.output, "lookahead_m=\\x1b[2J7: not a valid value"), "%s", e.output.c_str());
+}
+END_TEST
+
+// --log under the write rule (sil/base/safe_write.hpp): a link at PATH or at its directory, a file
+// of a sweep's results directory (a sweep's results.lcmlog was truncated by dock-sim --log): refused
+// before the run, exit 2, nothing touched; an earlier log at PATH is replaced by a rename.
+START_TEST(test_log_write_rule) {
+    char tmpl[] = "/tmp/dock_sim_log_rule.XXXXXX";
+    ck_assert_ptr_nonnull(mkdtemp(tmpl));
+    const std::string d = tmpl;
+    const std::string victim = d + "/victim";
+    std::FILE* f = std::fopen(victim.c_str(), "w");
+    std::fputs("precious", f);
+    std::fclose(f);
+    const auto intact = [&] {
+        char buf[32] = {};
+        std::FILE* g = std::fopen(victim.c_str(), "r");
+        const std::size_t n = std::fread(buf, 1, sizeof buf, g);
+        std::fclose(g);
+        return std::string(buf, n) == "precious";
+    };
+    const std::string run_args = "--method pgcc --start -20,0,0 --log ";
+    ck_assert_int_eq(symlink(victim.c_str(), (d + "/run.lcmlog").c_str()), 0);
+    Result r = run(run_args + d + "/run.lcmlog");
+    ck_assert_msg(r.code == 2 && contains(r.output, "--log: " + d + "/run.lcmlog: a symbolic link to '" + victim + "'"),
+                  "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(intact());
+    mkdir((d + "/real").c_str(), 0755);
+    ck_assert_int_eq(symlink((d + "/real").c_str(), (d + "/dirlink").c_str()), 0);
+    r = run(run_args + d + "/dirlink/run.lcmlog");
+    ck_assert_msg(r.code == 2 && contains(r.output, "dirlink: a symbolic link"), "exit %d: %s", r.code,
+                  r.output.c_str());
+    ck_assert(access((d + "/real/run.lcmlog").c_str(), F_OK) != 0);
+    // a sweep's results directory: its results log, its manifest, a new name beside them
+    const std::string sweep = d + "/sweep";
+    mkdir(sweep.c_str(), 0755);
+    for (const char* name : {"manifest.json", "results.lcmlog"}) {
+        std::FILE* g = std::fopen((sweep + "/" + name).c_str(), "w");
+        std::fputs("sweep data", g);
+        std::fclose(g);
+    }
+    for (const char* name : {"results.lcmlog", "manifest.json", "replay.lcmlog"}) {
+        r = run(run_args + sweep + "/" + name);
+        ck_assert_msg(r.code == 2 && contains(r.output, "in a sweep's results directory"), "%s: exit %d: %s", name,
+                      r.code, r.output.c_str());
+    }
+    ck_assert(access((sweep + "/replay.lcmlog").c_str(), F_OK) != 0);
+    // a regular file: replaced (a new inode), no temporary left
+    const std::string log = d + "/ok.lcmlog";
+    f = std::fopen(log.c_str(), "w");
+    std::fputs("old", f);
+    std::fclose(f);
+    struct stat before {
+    }, after{};
+    stat(log.c_str(), &before);
+    r = run(run_args + log);
+    ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
+    stat(log.c_str(), &after);
+    ck_assert(after.st_ino != before.st_ino && after.st_size > 1000);
+    r = run("--version");
+    ck_assert_msg(r.code == 0 && contains(r.output, "dock-sim ") && contains(r.output, "result schema 2"), "%s",
+                  r.output.c_str());
+    std::string cmd = "rm -rf '" + d + "'";
+    ck_assert_int_eq(std::system(cmd.c_str()), 0);
 }
 END_TEST
 
@@ -182,6 +277,8 @@ int main(int argc, char** argv) {
     tcase_add_test(tc, test_usage_errors);
     tcase_add_test(tc, test_run_failures);
     tcase_add_test(tc, test_help_and_run);
+    tcase_add_test(tc, test_set_messages_capped);
+    tcase_add_test(tc, test_log_write_rule);
     suite_add_tcase(s, tc);
     SRunner* sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

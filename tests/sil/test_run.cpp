@@ -389,7 +389,8 @@ START_TEST(test_bad_specs) {
         ck_assert_msg(threw, "no std::invalid_argument for %s", c.what);
     }
     sil::RunSpec s = spec_of(3, 1, -40.0);
-    s.log_path = "/nonexistent-dir/x.lcmlog";
+    s.log_path =
+        "/tmp/sil_test_run_absent_" + std::to_string(::getpid()) + "/x.lcmlog";  // a directory that is not there
     bool threw = false;
     try {
         sil::run_one(s);

@@ -968,8 +968,8 @@ START_TEST(test_out_of_range_fields) {
         std::function<void(dock::run_result_t&)> change;
         const char* reason;
     } cases[] = {
-        {"outcome 7", docked, [](dock::run_result_t& x) { x.outcome = 7; }, "outcome code 7 is not 0..5"},
-        {"outcome -1", docked, [](dock::run_result_t& x) { x.outcome = -1; }, "outcome code -1 is not 0..5"},
+        {"outcome 7", docked, [](dock::run_result_t& x) { x.outcome = 7; }, "outcome code 7 is not 0..6"},
+        {"outcome -1", docked, [](dock::run_result_t& x) { x.outcome = -1; }, "outcome code -1 is not 0..6"},
         {"outcome name", docked, [](dock::run_result_t& x) { x.outcome_name = "missed"; }, "outcome name 'missed'"},
         {"NaN mouth y", docked, [](dock::run_result_t& x) { x.mouth_nose_y_m = NAN; }, "not finite"},
         {"inf sim time", docked, [](dock::run_result_t& x) { x.sim_time_s = INFINITY; }, "not finite"},
@@ -1028,7 +1028,7 @@ START_TEST(test_out_of_range_fields) {
     const std::string bytes = with_event(good, 0, bad);
     write_file(log, bytes);
     std::string msg = mismatch(r, quiet_options(dir, 1));
-    ck_assert_msg(msg.find("first event is not a valid result of this sweep (outcome code 7 is not 0..5 at byte 0)") !=
+    ck_assert_msg(msg.find("first event is not a valid result of this sweep (outcome code 7 is not 0..6 at byte 0)") !=
                       std::string::npos,
                   "%s", msg.c_str());
     ck_assert(read_file(log) == bytes);

@@ -66,7 +66,7 @@ def main():
     bad[ev[5][0] + 24:ev[5][0] + 28] = (5_000_000).to_bytes(4, "big")
     case("bad-length-middle", bytes(bad), without(5), [(ev[5][0], "implausible event lengths")])
     d = docked[1]
-    case("outcome-7-middle", with_msg(d, outcome=7), without(d), [(ev[d][0], "outcome code 7 is not 0..5")])
+    case("outcome-7-middle", with_msg(d, outcome=7), without(d), [(ev[d][0], "outcome code 7 is not 0..6")])
     case("nan-middle", with_msg(d, sim_time_s=float("nan")), without(d), [(ev[d][0], "not finite")])
     case("docked-not-crossed-middle", with_msg(d, throat_crossed=0, throat_time_s=0.0), without(d),
          [(ev[d][0], "a docked run that did not cross both sections")])
@@ -76,7 +76,7 @@ def main():
     at = ev[2][0]
     case("foreign-event-middle", clean[:at] + plant + clean[at:], keys, [(at, "event on channel 'PLANT_TRUTH'")])
     case("foreign-first", plant + clean, refused="event on channel 'PLANT_TRUTH', not RUN_RESULT")
-    case("outcome-7-first", with_msg(0, outcome=7), refused="outcome code 7 is not 0..5")
+    case("outcome-7-first", with_msg(0, outcome=7), refused="outcome code 7 is not 0..6")
     case("torn-only", clean[:50], [], [(0, "torn event (50 of")])
     json.dump(cases, open(os.path.join(HERE, "expected.json"), "w"), indent=1, sort_keys=True)
     print(f"{len(cases)} fixtures written to {HERE}")

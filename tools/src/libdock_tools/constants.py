@@ -39,7 +39,8 @@ METHOD_NAMES = {
 METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 
 # --- outcomes (run_result_t.outcome) ----------------------------------------------------------
-OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
+OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault",
+                 6: "link_fault"}  # 6: the PIL link or its emulator failed, not the law: left out of the scores
 OUTCOME_CODES = {name: code for code, name in OUTCOME_NAMES.items()}
 
 # --- law phases (dock_mode_t) -----------------------------------------------------------------

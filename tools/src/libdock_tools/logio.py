@@ -289,8 +289,8 @@ def check_result_fields(r) -> str:
         return f"method id {r.method_id} is not 1..7"
     if r.method != name:
         return f"method name '{r.method}' is not that of method id {r.method_id}"
-    if not 0 <= r.outcome <= 5:
-        return f"outcome code {r.outcome} is not 0..5"
+    if not 0 <= r.outcome < len(_OUTCOME_NAMES):
+        return f"outcome code {r.outcome} is not 0..{len(_OUTCOME_NAMES) - 1}"
     if r.outcome_name != _OUTCOME_NAMES[r.outcome]:
         return f"outcome name '{r.outcome_name}' is not that of outcome code {r.outcome}"
     if r.mouth_crossed not in (0, 1) or r.throat_crossed not in (0, 1):
@@ -505,8 +505,8 @@ class RunLog:
 
 def check_one_run(index: FrameIndex):
     """A run's log holds one run: its event numbers increase (LCM numbers a log's events 0, 1, 2, ...)
-    and at most one RUN_RESULT, its last event. LogError otherwise: two logs joined, or a sweep's
-    results log (one RUN_RESULT per run)."""
+    and it has at most one RUN_RESULT. LogError otherwise: two logs joined, or a sweep's results log
+    (one RUN_RESULT per run)."""
     path = index.path
     results = [i for i, ch in enumerate(index.channels) if ch == "RUN_RESULT"]
     if len(results) > 1:
@@ -521,9 +521,6 @@ def check_one_run(index: FrameIndex):
         raise LogError(path, int(index.offsets[i]),
                        f"event {i} is numbered {int(index.event_numbers[i])} after {int(index.event_numbers[i - 1])}: "
                        f"a second log starts here (two logs joined?); inspect reads one run's log")
-    if results and results[0] != len(index) - 1:
-        raise LogError(path, int(index.offsets[results[0] + 1]),
-                       "events after the run's RUN_RESULT (two logs joined?); inspect reads one run's log")
 
 
 def read_run_log(path, channels=None) -> RunLog:

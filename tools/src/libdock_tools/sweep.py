@@ -293,8 +293,17 @@ def summarise(results: np.ndarray, manifest: dict | None = None, reading=analysi
     off_grid = int((~on_grid).sum())
     if off_grid:
         notes.append(f"{off_grid} runs have a current off the grid and are left out")
+    # A PIL link or emulator failure is not the law's outcome: counted, left out of g and the scores
+    # (dock-sweep runs such a run again when it resumes; its later result is the one scored).
+    link = on_grid & (r["outcome"] == OUTCOME_CODES["link_fault"])
+    if link.any():
+        notes.append(f"{int(link.sum())} runs ended by a PIL link fault (not the law's doing) are left out of the "
+                     f"scores; dock-sweep runs them again when it resumes")
+    link_rows = link.copy()
+    on_grid = on_grid & ~link
     li = np.searchsorted(levels, r["level"].astype(np.int64))
     mi = np.searchsorted(methods, r["method_id"].astype(np.int64))
+    li_all, mi_all = li, mi
     trial_vals = r["trial"].astype(np.int64)
     trials = np.unique(trial_vals[on_grid]) if on_grid.any() else np.zeros(0, np.int64)
     ti = np.searchsorted(trials, trial_vals)
@@ -345,6 +354,9 @@ def summarise(results: np.ndarray, manifest: dict | None = None, reading=analysi
     oc = np.where((oc >= 0) & (oc < K - 1), oc, K - 1)
     counts = np.bincount(np.ravel_multi_index((li, mi, oc), (L, M, K)),
                          minlength=L * M * K).reshape(L, M, K)
+    if link_rows.any():
+        counts[..., OUTCOME_CODES["link_fault"]] += np.bincount(
+            np.ravel_multi_index((li_all[link_rows], mi_all[link_rows]), (L, M)), minlength=L * M).reshape(L, M)
 
     both = (rk["mouth_crossed"] != 0) & (rk["throat_crossed"] != 0)
     col = analysis.collision_analysis(rk["vehicle_mass_kg"], rk["mouth_speed_mps"], rk["throat_speed_mps"],

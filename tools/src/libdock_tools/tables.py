@@ -16,7 +16,8 @@ from .analysis import READINGS
 from .constants import method_name
 
 COLUMNS = ["method", "method_id", "score", "trial_mean", "trial_std", "n_maps", "runs", "expected_runs",
-           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "other", "mean_m_l_Ns"]
+           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "link_fault", "other",
+           "mean_m_l_Ns"]
 
 
 def level_rows(summary, level_index):
