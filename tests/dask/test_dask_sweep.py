@@ -239,6 +239,8 @@ def test_scheduler_that_does_not_answer_is_an_error_in_bounded_time(tmp_path):
     (["--trials", "1", "--scheduler", "tcp://127.0.0.1:1", "--jobs", "2"], "--jobs: sets the worker processes"),
     (["--trials", "1", "--log-run", "1:pgcc:0:0"], "--log-failures / --log-run: per-run event logs"),
     (["--trials", "1", "--batch-size", "0"], "--batch-size: '0' is not an integer in 1..1000000"),
+    (["--trials", "1", "--levels", ""], "--levels: an empty value (leave the option out for its default)"),
+    (["--trials", "1", "--grid-u", " "], "--grid-u: an empty value (leave the option out for its default)"),
 ])
 def test_usage_errors(tmp_path, args, message):
     out = tmp_path / "never"
