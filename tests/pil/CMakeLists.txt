@@ -44,7 +44,8 @@ set_tests_properties(pil.vectors pil.protocol pil.link pil.runs_level1 pil.runs_
   PROPERTIES LABELS "pil" TIMEOUT 600 ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
 
 add_test(NAME pil.cli COMMAND "${LIBDOCK_PYTHON}" "${_pil}/pil_cli.py" $<TARGET_FILE:dock-sim> $<TARGET_FILE:dock-sweep>
-                              "${LIBDOCK_LCMTYPES_PYTHON_DIR}" "${CMAKE_CURRENT_BINARY_DIR}" "${LIBDOCK_PIL_FIRMWARE}")
+                              "${LIBDOCK_LCMTYPES_PYTHON_DIR}" "${CMAKE_CURRENT_BINARY_DIR}" "${LIBDOCK_PIL_FIRMWARE}"
+                              "${LIBDOCK_PIL_FIRMWARE_MUTE}")
 set_tests_properties(pil.cli PROPERTIES LABELS "pil" TIMEOUT 600)
 
 find_program(LIBDOCK_BASH bash REQUIRED)

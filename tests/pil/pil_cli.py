@@ -1,6 +1,6 @@
 """The processor-in-the-loop options of the two programs (docs/pil.md).
 
-usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE
+usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE MUTE_FIRMWARE
 Checks:
   - dock-sim --help and dock-sweep --help list --pil;
   - dock-sim --pil: exit 0, the summary line equal to the host run's but for wall_time, and a
@@ -14,7 +14,10 @@ Checks:
     another image is refused naming both digests (exit 3, nothing changed; it ran nothing and
     called the sweep finished);
   - dock-sim --pil FIRMWARE --log FIRMWARE (the log over its input, directly or as a hard link):
-    refused, exit 2, the image unchanged.
+    refused, exit 2, the image unchanged;
+  - dock-sweep --pil with the image that boots and never answers: each attempt a link failure
+    (start-up), the run tried 3 times, then written as link_fault (outcome 6) and the sweep stopped
+    (exit 1); the same command runs it again.
 Exit 0 on success, 1 with a message otherwise.
 """
 import hashlib
@@ -48,9 +51,9 @@ def results(path, run_result_t, lcm):
 
 
 def main():
-    if len(sys.argv) != 6:
-        fail("usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE")
-    dock_sim, dock_sweep, types_dir, work, firmware = sys.argv[1:]
+    if len(sys.argv) != 7:
+        fail("usage: pil_cli.py DOCK_SIM DOCK_SWEEP LCMTYPES_PYTHON_DIR WORK_DIR FIRMWARE MUTE_FIRMWARE")
+    dock_sim, dock_sweep, types_dir, work, firmware, mute = sys.argv[1:]
     sys.path.insert(0, types_dir)
     import lcm
     from dock import run_result_t
@@ -106,9 +109,30 @@ def main():
                 fail("run %s: %s %r on the host, %r in PIL" % (key, f, getattr(a, f), getattr(b, f)))
     check_images_refused(dock_sim, dock_sweep, args, work)
     check_log_over_the_firmware(dock_sim, args, firmware, work)
+    check_link_failures_retried(dock_sweep, mute, work, run_result_t, lcm)
     print("pil_cli.py: dock-sim --pil and dock-sweep --pil agree with the host (%d sweep runs); images, the "
           "firmware's identity and the log over the firmware refused as they must be" % len(sweeps["pil"]))
     return 0
+
+
+def check_link_failures_retried(dock_sweep, mute, work, run_result_t, lcm):
+    out = os.path.join(work, "pil_cli_mute_%d" % os.getpid())
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [dock_sweep, "--out", out, "--trials", "1", "--levels", "1", "--methods", "pgcc", "--grid", "0",
+           "--start", "-60,0,0", "--jobs", "1", "--quiet", "--pil=" + mute]
+    for attempt in (1, 2):                   # the second: the same command runs it again
+        s = run(cmd)
+        tries = re.findall(r"run 1:pgcc:0:0: PIL link failure \(attempt (\d) of 3\)", s.stderr)
+        if s.returncode != 1 or tries != ["1", "2", "3"] or "written as link_fault" not in s.stderr:
+            fail("dock-sweep --pil with a silent image (%d): exit %d, %s" % (attempt, s.returncode, s.stderr))
+        got = []
+        log = lcm.EventLog(os.path.join(out, "results.lcmlog"), "r")
+        for e in log:
+            got.append(run_result_t.decode(e.data).outcome_name)
+        log.close()
+        if got != ["link_fault"] * attempt:
+            fail("results after a link failure (%d): %s" % (attempt, got))
+    shutil.rmtree(out, ignore_errors=True)
 
 
 def snapshot(d):
