@@ -8,6 +8,7 @@ import os
 import re
 import signal
 import socket
+import subprocess
 import sys
 import time
 import urllib.error
@@ -367,16 +368,23 @@ def test_scheduler_file_missing_garbage_or_not_a_schedulers(tmp_path):
 @needs_dock_sweep
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
 def test_signal_during_start_up_stops_the_sweep(reference, tmp_path, signum):
-    """A signal while the driver starts (Python's imports, the directory read back, the local cluster
+    """A signal while the driver starts (its imports, the directory read back, the local cluster
     spawning its workers) stops the sweep before or soon after its first runs, exit 1, with the
     message; before, a SIGINT 0.7-1.0 s in was lost (the sweep ran to its end, exit 0) and a SIGTERM
     killed the driver silently (exit 143)."""
     _, ref = reference
-    for delay in (0.3, 0.7, 1.0):
-        out = tmp_path / f"sig-{delay}"
+    for extra in (0.1, 0.5, 0.9):
+        # Python's own start-up (the interpreter, the driver's modules imported) comes first and is
+        # not the driver's to handle: the delays count from its length, measured just before (on
+        # this loaded machine it took from 0.15 to more than 0.3 s)
+        t0 = time.monotonic()
+        subprocess.run([sys.executable, "-c", "import libdock_tools.cli, libdock_tools.dask_sweep"], check=True)
+        delay = time.monotonic() - t0 + extra
+        out = tmp_path / f"sig-{extra}"
         # 189 runs at 50 ms each on 2 workers: about 5 s after the cluster started
         proc = start(driver_cmd(out, *REQUEST, "--throttle-ms", "50"))
         time.sleep(delay)
+        assert proc.poll() is None, "the sweep ended before the signal"
         proc.send_signal(signum)
         try:
             err = proc.communicate(timeout=120)[1]
