@@ -9,6 +9,7 @@
 // (invalid scenario, I/O error).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -17,10 +18,13 @@
 
 #include "cli_common.hpp"
 #include "sil/base/angle.hpp"
+#include "sil/base/safe_write.hpp"
+#include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
 #include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/sweep/sweep_dir.hpp"
 #include "sil/sweep/sweep_request.hpp"
 #include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
@@ -43,6 +47,7 @@ struct Line {
 
 void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+    sil::cli::add_version_flag(app, kProgram);
     app.add_option("--method", l->method,
                    "guidance law: pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path (required)")
         ->type_name("NAME");
@@ -63,7 +68,10 @@ void build(CLI::App& app, Line* l) {
     app.add_option("--time-limit", l->time_limit,
                    "simulated time limit, s (default: distance / u_dock * 1.5 + 60; at most 36000)")
         ->check(sil::cli::positive_number());
-    app.add_option("--log", l->log, "write the run's LCM event log (simulated-time stamps)")->type_name("PATH");
+    app.add_option("--log", l->log,
+                   "write the run's LCM event log (simulated-time stamps); it appears at PATH when the run ends "
+                   "(temporary + rename); never through a link, over an input or into a sweep's results directory")
+        ->type_name("PATH");
     app.add_flag("--zero-wall-time", l->zero_wall_time, "write wall_time_s = 0 (byte-comparable logs)");
     sil::cli::add_law_options(app, &l->sets, &l->station_estimate);
     sil::cli::add_pil_option(app, &l->pil);
@@ -140,6 +148,25 @@ void print_wire(const sil::RunSpec& spec) {
     std::printf("\n");
 }
 
+// --log PATH under the write rule, checked before the run (sil/base/safe_write.hpp): not a link,
+// not a file of another kind, not the firmware image (an input), and not in a sweep's results
+// directory, which only the dock-sweep holding its lock writes (dock-sweep --log-run writes a run's
+// log into DIR/runs/). Throws UsageError.
+void check_log_path(const std::string& path, const std::vector<std::string>& inputs) {
+    const std::string dir = std::filesystem::path(path).parent_path().string();
+    if (sil::is_results_directory(dir.empty() ? "." : dir)) {
+        throw sil::cli::UsageError("--log " + sil::quoted_for_message(path, 4096) +
+                                   ": in a sweep's results directory (" + (dir.empty() ? "." : dir) +
+                                   " holds manifest.json or .dock-sweep.lock): only that sweep writes there; "
+                                   "dock-sweep --out DIR --log-run KEY writes a run's log into DIR/runs/");
+    }
+    try {
+        sil::check_output_path(path, inputs);
+    } catch (const sil::OutputRefused& e) {
+        throw sil::cli::UsageError(std::string("--log: ") + e.what());
+    }
+}
+
 // The firmware's figures of a PIL run (docs/pil.md), and the failure that ended it, if any.
 void print_pil(const sil::PilReport& p) {
     const double per = p.instructions_per_count;
@@ -163,7 +190,7 @@ int main(int argc, char** argv) {
     if (parsed >= 0) return parsed;
     sil::RunSpec spec;
     try {
-        if (!l.list_params.empty()) {
+        if (app.count("--list-params") > 0) {
             int id = 0;
             try {
                 id = sil::method_id(l.list_params);
@@ -173,6 +200,8 @@ int main(int argc, char** argv) {
             std::fputs(sil::law_param_table_text(id).c_str(), stdout);
             return 0;
         }
+        if (app.count("--method") > 0 && sil::trim(l.method).empty())
+            throw sil::cli::UsageError("--method: an empty name");
         if (l.method.empty()) throw sil::cli::UsageError("--method is required");
         if (app.count("--log") > 0 && l.log.empty()) throw sil::cli::UsageError("--log: empty path");
         if (app.count("--lcm-url") > 0 && l.lcm_url.empty()) throw sil::cli::UsageError("--lcm-url: empty URL");
@@ -183,6 +212,7 @@ int main(int argc, char** argv) {
                 "--pil: in a split run the law runs in the vehicle process (dock-vehicle --pil)");
         }
         if (app.count("--realtime") > 0) spec.realtime_factor = l.realtime;
+        if (!spec.log_path.empty()) check_log_path(spec.log_path, {spec.pil.firmware_path});
     } catch (const std::invalid_argument& e) {
         return sil::cli::usage_error(kProgram, e.what());
     }
@@ -203,6 +233,8 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "dock-sim: vehicle lost at t = %.2f s: %s\n", r.sim_time_s, why.c_str());
             } else if (r.outcome == static_cast<int>(sil::Outcome::GuidanceFault)) {
                 std::fprintf(stderr, "dock-sim: guidance fault at t = %.2f s: %s\n", r.sim_time_s, why.c_str());
+            } else if (r.outcome == static_cast<int>(sil::Outcome::LinkFault)) {
+                std::fprintf(stderr, "dock-sim: link fault at t = %.2f s: %s\n", r.sim_time_s, why.c_str());
             } else if (!why.empty()) {
                 std::fprintf(stderr, "dock-sim: the live tap stopped publishing: %s\n", why.c_str());
             }

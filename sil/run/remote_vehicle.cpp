@@ -117,11 +117,12 @@ void RemoteVehicle::tick(std::int64_t utime, bool guidance_tick) {
         for (const dock::vehicle_state_t& r : replies_) {
             if (r.kind == dock::vehicle_state_t::KIND_ABORT) lost("the vehicle aborted: " + r.text);
             if (r.tick != tick_) continue;  // a late duplicate of an earlier answer
-            if (r.kind == dock::vehicle_state_t::KIND_FAULT) {
-                const std::string why = "the vehicle's law failed: " + r.text;
+            if (r.kind == dock::vehicle_state_t::KIND_FAULT || r.kind == dock::vehicle_state_t::KIND_LINK_FAULT) {
+                const bool link = r.kind == dock::vehicle_state_t::KIND_LINK_FAULT;
+                const std::string why = (link ? "the vehicle's PIL link failed: " : "the vehicle's law failed: ") + r.text;
                 replies_.clear();
                 ++tick_;
-                throw GuidanceFault(why);
+                throw GuidanceFault(why, link);
             }
             if (r.kind != dock::vehicle_state_t::KIND_DONE) continue;
             if (r.outputs_sent != link_.messages_received()) {

@@ -245,7 +245,7 @@ class Server {
     }
 
     // One tick: the inputs queued on the bus are delivered, the vehicle side steps and its
-    // messages go out, then DONE (or FAULT when the law's link or firmware failed).
+    // messages go out, then DONE (or FAULT when the firmware's law failed, LINK_FAULT when its link did).
     bool tick(const dock::sim_step_t& m) {
         try {
             bus_.drain();
@@ -253,7 +253,11 @@ class Server {
             bus_.drain();
         } catch (const GuidanceFault& e) {
             result_.guidance_fault = e.what();
-            if (!reply(dock::vehicle_state_t::KIND_FAULT, m.tick, m.utime, e.what())) {
+            result_.guidance_fault_is_link = e.link();
+            // FAULT: the law on the target failed (guidance_fault); LINK_FAULT: its link or the
+            // emulator did (link_fault), so the plant ends the run with the same outcome as in-process.
+            const int8_t kind = e.link() ? dock::vehicle_state_t::KIND_LINK_FAULT : dock::vehicle_state_t::KIND_FAULT;
+            if (!reply(kind, m.tick, m.utime, e.what())) {
                 failed(link_.failure());
                 return false;
             }

@@ -43,7 +43,8 @@ struct VehicleServerResult {
     std::string outcome_name;     ///< Finished: its name
     std::int64_t ticks = 0;       ///< control ticks served
     std::int64_t last_utime = 0;  ///< simulated time of the last tick served [us]
-    std::string guidance_fault;   ///< the law's failure (PIL), when a tick answered FAULT
+    std::string guidance_fault;   ///< the law's failure (PIL), when a tick answered FAULT or LINK_FAULT
+    bool guidance_fault_is_link = false;  ///< the tick answered LINK_FAULT: the PIL link or emulator failed
     // the run's identity, from SIM_START
     int level = 0;
     double current_x_mps = 0.0;
