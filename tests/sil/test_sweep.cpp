@@ -1024,7 +1024,7 @@ START_TEST(test_out_of_range_fields) {
     }
     // the same checks refuse the event when it is the first one: the log is not touched
     dock::run_result_t bad = results[0];
-    bad.outcome = 7;
+    bad.outcome = 99;
     const std::string bytes = with_event(good, 0, bad);
     write_file(log, bytes);
     std::string msg = mismatch(r, quiet_options(dir, 1));
