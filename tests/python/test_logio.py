@@ -218,7 +218,7 @@ def test_schema1_results_are_refused_by_name(tmp_path):
     assert ei.value.offset == 0
 
 
-# --- the reader contract on the shared fixtures (tests/data/contract, also read by test_sweep.cpp)
+# --- the reader contract on the shared fixtures (tests/data/contract, also read by test_results_log.cpp)
 
 CONTRACT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "contract")
 

@@ -1,10 +1,14 @@
 # Tests of dock-sweep (W; docs/sweep.md).
-# test_sweep: Check suite of the engine with a fake run function (fast).
+# The sweep's Check suites, one per module of sil/sweep/ (and the command line), with a fake run
+# function (fast); shared fixtures in sweep_fixtures.hpp.
 find_package(nlohmann_json 3 REQUIRED)  # the contract fixtures' expected.json
-sil_add_check_test(test_sweep "${CMAKE_CURRENT_LIST_DIR}/test_sweep.cpp")
-target_link_libraries(test_sweep PRIVATE sil_cli nlohmann_json::nlohmann_json)
-target_include_directories(test_sweep PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
-set_tests_properties(sil.test_sweep PROPERTIES TIMEOUT 300)
+foreach(_suite test_sweep_request test_sweep_manifest test_results_log test_sweep_dir test_sweep_engine test_sweep_cli)
+  sil_add_check_test(${_suite} "${CMAKE_CURRENT_LIST_DIR}/${_suite}.cpp")
+  target_link_libraries(${_suite} PRIVATE sil_cli nlohmann_json::nlohmann_json)
+  target_include_directories(${_suite} PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
+  target_compile_definitions(${_suite} PRIVATE LIBDOCK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+  set_tests_properties(sil.${_suite} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # The kill/resume script: SIGKILL a sweep half-way, tear its last event, resume, and compare the
 # result set with an uninterrupted sweep. Against the fake program (always) and the real
@@ -25,7 +29,6 @@ set_tests_properties(sil.sweep_kill_resume_fake PROPERTIES LABELS "sil" TIMEOUT 
             "${CMAKE_CURRENT_BINARY_DIR}/sweep_kill_resume_real" "${LIBDOCK_PYTHON}" "${LIBDOCK_LCMTYPES_PYTHON_DIR}"
             --throttle-ms 400)
   set_tests_properties(sil.sweep_kill_resume PROPERTIES LABELS "sil" TIMEOUT 600)
-target_compile_definitions(test_sweep PRIVATE LIBDOCK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 
 # The corruption suite (tests/corruption/corruption_suite.py, docs/sweep.md "Tests"): a finished
 # 48-run sweep damaged in every way on its list (truncations at every byte of the last event, bit

@@ -5,7 +5,7 @@ dock-sweep-fake: level 1, pgcc + touchdown, 2 x 2 currents +-0.1 m/s, 2 trials, 
 Each fixture is one known edit of the clean log, and its expectation follows from the edit alone:
 which events stay valid (every event but the edited one, in file order), where the damaged range
 starts and why, or that the log is refused. Both readers are tested against expected.json:
-tests/sil/test_sweep.cpp (dock-sweep's reader) and tests/python/test_logio.py (the tools').
+tests/sil/test_results_log.cpp (dock-sweep's reader) and tests/python/test_logio.py (the tools').
 
     python tests/data/contract/make_fixtures.py     # rewrites the fixtures (needs libdock_tools)
 """
