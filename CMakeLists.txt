@@ -27,6 +27,7 @@ if(LIBDOCK_BUILD_SIL)
   pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
   find_package(Threads REQUIRED)
   add_subdirectory(lcmtypes)
+  add_subdirectory(formats)   # the manifest schema and the results' limits, read by C++ and Python
   include(LibdockFirmware)  # the processor-in-the-loop firmware (firmware/, docs/pil.md)
   add_subdirectory(sil)
 endif()

@@ -2,20 +2,14 @@
 #include "sil/sweep/results_log.hpp"
 
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <fcntl.h>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
-#include "sil/run/outcome.hpp"
-#include "sil/run/run_spec_check.hpp"
 #include "sil/sweep/sweep_dir.hpp"
-#include "sil/vehicle/law_settings.hpp"
-#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 
@@ -24,15 +18,6 @@ const char* const kResultsChannel = "RUN_RESULT";
 namespace {
 
 using namespace results_log;
-
-// LCM fingerprint of the schema 1 layout of dock.run_result_t (lcmtypes/run_result_t.lcm before
-// schema 2), recognised so that an old results log is refused by name instead of as damage.
-constexpr std::uint64_t kRunResultSchema1Hash = 0xc697ed15ddaaae2dULL;
-constexpr double kCurrentTolerance = 1e-9;   // [m/s], as the grid's rounding
-constexpr double kStartTolerance = 1e-9;     // [m]
-constexpr double kHeadingTolerance = 1e-12;  // [rad]
-constexpr double kLevel1PositionM = 0.5;     // Level 1 start perturbation, x and y (sil::start_perturbation)
-constexpr double kLevel1HeadingRad = 1.0 * kPi / 180.0;
 
 std::uint64_t be(const unsigned char* p, int n) {
     std::uint64_t v = 0;
@@ -55,146 +40,11 @@ std::size_t next_sync(const unsigned char* d, std::size_t size, std::size_t from
     return size;
 }
 
-bool all_zero(std::initializer_list<double> v) {
-    for (double x : v) {
-        if (x != 0.0) return false;
-    }
-    return true;
-}
-
 }  // namespace
-
-std::string check_result_fields(const dock::run_result_t& r) {
-    if (r.schema_version != 2) return "schema_version " + std::to_string(r.schema_version) + " is not 2";
-    if (r.level < 1 || r.level > 3) return "level " + std::to_string(r.level) + " is not 1, 2 or 3";
-    std::string name;
-    try {
-        name = method_name(r.method_id);
-    } catch (const std::invalid_argument&) {
-        return "method id " + std::to_string(r.method_id) + " is not 1..7";
-    }
-    if (r.method != name)
-        return "method name '" + printable(r.method) + "' is not that of method id " + std::to_string(r.method_id);
-    Outcome outcome{};
-    if (!outcome_from_code(r.outcome, &outcome)) return "outcome code " + std::to_string(r.outcome) + " is not 0..5";
-    if (r.outcome_name != outcome_name(outcome)) {
-        return "outcome name '" + printable(r.outcome_name) + "' is not that of outcome code " +
-               std::to_string(r.outcome);
-    }
-    if ((r.mouth_crossed != 0 && r.mouth_crossed != 1) || (r.throat_crossed != 0 && r.throat_crossed != 1)) {
-        return "crossing flags must be 0 or 1 (mouth " + std::to_string(r.mouth_crossed) + ", throat " +
-               std::to_string(r.throat_crossed) + ")";
-    }
-    if (outcome == Outcome::Docked && !(r.mouth_crossed && r.throat_crossed))
-        return "a docked run that did not cross both sections";
-    if (r.throat_crossed && !r.mouth_crossed) return "throat crossed without the mouth";
-    const double doubles[] = {r.current_x_mps,
-                              r.current_y_mps,
-                              r.dock_speed_mps,
-                              r.start_x_m,
-                              r.start_y_m,
-                              r.start_heading_rad,
-                              r.mouth_time_s,
-                              r.mouth_nose_x_m,
-                              r.mouth_nose_y_m,
-                              r.mouth_nose_z_m,
-                              r.mouth_cg_x_m,
-                              r.mouth_cg_y_m,
-                              r.mouth_heading_rad,
-                              r.mouth_course_rad,
-                              r.mouth_crab_rad,
-                              r.mouth_speed_mps,
-                              r.throat_time_s,
-                              r.throat_nose_x_m,
-                              r.throat_nose_y_m,
-                              r.throat_nose_z_m,
-                              r.throat_cg_x_m,
-                              r.throat_cg_y_m,
-                              r.throat_heading_rad,
-                              r.throat_course_rad,
-                              r.throat_crab_rad,
-                              r.throat_speed_mps,
-                              r.vehicle_mass_kg,
-                              r.thruster_impulse_ns,
-                              r.peak_contact_force_n,
-                              r.final_x_m,
-                              r.final_y_m,
-                              r.final_heading_rad,
-                              r.time_limit_s,
-                              r.sim_time_s,
-                              r.wall_time_s};
-    for (double v : doubles) {
-        if (!std::isfinite(v)) return "a value that is not finite";
-    }
-    if (!r.mouth_crossed &&
-        !all_zero({r.mouth_time_s, r.mouth_nose_x_m, r.mouth_nose_y_m, r.mouth_nose_z_m, r.mouth_cg_x_m, r.mouth_cg_y_m,
-                   r.mouth_heading_rad, r.mouth_course_rad, r.mouth_crab_rad, r.mouth_speed_mps})) {
-        return "mouth not crossed but mouth section values set";
-    }
-    if (!r.throat_crossed && !all_zero({r.throat_time_s, r.throat_nose_x_m, r.throat_nose_y_m, r.throat_nose_z_m,
-                                        r.throat_cg_x_m, r.throat_cg_y_m, r.throat_heading_rad, r.throat_course_rad,
-                                        r.throat_crab_rad, r.throat_speed_mps})) {
-        return "throat not crossed but throat section values set";
-    }
-    if (r.trial < 0) return "trial " + std::to_string(r.trial) + " is negative";
-    if (r.current_index < -1) return "current index " + std::to_string(r.current_index) + " is below -1";
-    if (r.contact_steps < 0) return "contact steps " + std::to_string(r.contact_steps) + " is negative";
-    if (std::fabs(r.current_x_mps) > 5.0 || std::fabs(r.current_y_mps) > 5.0) return "current beyond +-5 m/s";
-    if (std::fabs(r.start_x_m) > run_caps::kMaxStartDistanceM + kLevel1PositionM ||
-        std::fabs(r.start_y_m) > run_caps::kMaxStartDistanceM + kLevel1PositionM) {
-        return "start beyond 5 km";
-    }
-    if (!(r.dock_speed_mps > 0.0 && r.dock_speed_mps <= run_caps::kMaxDockSpeedMps))
-        return "u_dock not in (0, 1.5] m/s";
-    if (!(r.time_limit_s > 0.0 && r.time_limit_s <= run_caps::kMaxSimTimeS)) return "time limit not in (0, 36000] s";
-    if (r.sim_time_s < 0.0) return "negative sim time";
-    if (!(r.vehicle_mass_kg > 0.0)) return "vehicle mass not > 0";
-    if (r.wall_time_s < 0.0) return "negative wall time";
-    if (r.station_estimate != "truth" && r.station_estimate != "fixes" && r.station_estimate != "fixes-gated" &&
-        r.station_estimate != "filtered") {
-        return "station estimate '" + printable(r.station_estimate) + "' is not truth, fixes, fixes-gated or filtered";
-    }
-    if ((r.level == 1) != (r.station_estimate == "truth")) {
-        return "station estimate '" + printable(r.station_estimate) + "' at level " + std::to_string(r.level) +
-               " (truth at level 1 only)";
-    }
-    return "";
-}
-
-std::string check_result_against(const dock::run_result_t& r, const WorkList& work, std::size_t* position) {
-    const RunKey key = key_of(r);
-    if (!work.position_of(key, position)) return "run " + to_string(key) + " is not part of this sweep";
-    const WorkItem w = work.at(*position);
-    if (!(std::fabs(w.current_x_mps - r.current_x_mps) <= kCurrentTolerance &&
-          std::fabs(w.current_y_mps - r.current_y_mps) <= kCurrentTolerance)) {
-        return "run " + to_string(key) + " has current " + format_number(r.current_x_mps) + "," +
-               format_number(r.current_y_mps) + ", not the grid's " + format_number(w.current_x_mps) + "," +
-               format_number(w.current_y_mps);
-    }
-    const SweepRequest& q = work.request();
-    const bool l1 = r.level == 1;
-    const double dp = l1 ? kLevel1PositionM + kStartTolerance : kStartTolerance;
-    const double dh = l1 ? kLevel1HeadingRad + kHeadingTolerance : kHeadingTolerance;
-    if (!(std::fabs(r.start_x_m - q.start_x_m) <= dp && std::fabs(r.start_y_m - q.start_y_m) <= dp &&
-          std::fabs(wrap_pi(r.start_heading_rad - q.start_heading_rad)) <= dh)) {
-        return "run " + to_string(key) + " started at " + format_number(r.start_x_m) + "," +
-               format_number(r.start_y_m) + ", not at the manifest's start";
-    }
-    const std::string estimate = l1 ? std::string("truth") : q.station_estimate;
-    if (r.station_estimate != estimate) {
-        return "run " + to_string(key) + " has station estimate '" + printable(r.station_estimate) +
-               "', the manifest '" + estimate + "'";
-    }
-    const std::string settings = law_settings_text(make_run_spec(q, w).law_settings);
-    if (r.law_settings != settings) {
-        return "run " + to_string(key) + " has law settings '" + printable(r.law_settings) + "', the manifest '" +
-               settings + "'";
-    }
-    return "";
-}
 
 ResultsLogScan scan_results(const unsigned char* d, std::size_t size, const std::string& name, const WorkList* work,
                             const ResultVisitor& visit) {
+    const ResultLimits& limits = result_limits();
     ResultsLogScan scan;
     scan.file_bytes = static_cast<std::int64_t>(size);
     std::size_t pos = 0;
@@ -213,7 +63,8 @@ ResultsLogScan scan_results(const unsigned char* d, std::size_t size, const std:
         } else {
             const auto chan_len = static_cast<std::int32_t>(be(h + 20, 4));
             const auto data_len = static_cast<std::int32_t>(be(h + 24, 4));
-            if (chan_len <= 0 || chan_len > kMaxChannelBytes || data_len < 0 || data_len > kMaxDataBytes) {
+            if (chan_len <= 0 || chan_len > limits.max_channel_bytes || data_len < 0 ||
+                data_len > limits.max_data_bytes) {
                 problem = "implausible event lengths (channel " + std::to_string(chan_len) + ", data " +
                           std::to_string(data_len) + ")";
             } else {
@@ -228,7 +79,7 @@ ResultsLogScan scan_results(const unsigned char* d, std::size_t size, const std:
                     problem = "torn event (" + std::to_string(left) + " of " + std::to_string(total) + " bytes)";
                 } else if (channel != kResultsChannel) {
                     problem = "event on channel '" + printable(channel) + "', not " + kResultsChannel;
-                } else if (data_len >= 8 && be(payload, 8) == kRunResultSchema1Hash) {
+                } else if (data_len >= 8 && be(payload, 8) == limits.schema1_fingerprint) {
                     throw std::runtime_error(name +
                                              ": a schema 1 results log (written by an older dock-sweep, before the "
                                              "entrance recorded the vehicle's {B} pose); this build reads schema 2: "

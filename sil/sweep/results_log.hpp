@@ -2,7 +2,8 @@
 // finished run. The reader checks every event (framing, type, every field, and the request of the
 // manifest) and finds the damaged byte ranges without giving up at the first one; the writer
 // appends events in LCM's event-log format. docs/sweep.md, "Reading back", states the contract
-// that the Python tools (tools/src/libdock_tools/logio.py) implement as well.
+// that the Python tools (tools/src/libdock_tools/logio.py) implement as well; the field limits
+// both apply are one table (sil/sweep/result_limits.hpp, formats/run_result_limits.json).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include <dock/run_result_t.hpp>
 
+#include "sil/sweep/result_limits.hpp"  // check_result_fields, check_result_against
 #include "sil/sweep/sweep_request.hpp"
 
 namespace sil {
@@ -23,24 +25,8 @@ extern const char* const kResultsChannel;
 namespace results_log {
 constexpr std::uint32_t kSyncWord = 0xEDA1DA01u;  ///< LCM event-log sync word
 constexpr std::size_t kHeaderBytes = 28;          ///< sync, event number, timestamp, channel and data lengths
-constexpr std::int32_t kMaxChannelBytes = 256;    ///< a longer channel length is a damaged header
-constexpr std::int32_t kMaxDataBytes = 1 << 20;  ///< a longer payload is a damaged header (an event is about 393 bytes)
+// The channel and payload length limits and the schema 1 fingerprint: result_limits() (the table).
 }  // namespace results_log
-
-/// The checks every result read back must pass by itself: schema_version 2; level 1..3; method id
-/// 1..7 with its libdock name; outcome code 0..5 with its name; crossing flags 0 or 1, docked =>
-/// both crossed, throat crossed => mouth crossed, a section not crossed has all its fields 0;
-/// every double finite; trial >= 0, current index >= -1, contact steps >= 0; currents within
-/// +-5 m/s, start within 5 km, u_dock in (0, 1.5] m/s, time limit in (0, 36000] s, sim time >= 0,
-/// mass > 0, wall time >= 0; station estimate empty, truth, fixes or filtered. Returns "" when it passes,
-/// else the first failed rule ("outcome code 7 is not 0..5").
-std::string check_result_fields(const dock::run_result_t& r);
-
-/// The checks against a sweep's request: the identity is a run of the work list (*position set),
-/// its current is the grid's (within 1e-9 m/s), its start is the request's (Level 1: within the
-/// 0.5 m / 1 deg start perturbation), its law_settings the request's for its method. Returns ""
-/// when it passes, else the reason.
-std::string check_result_against(const dock::run_result_t& r, const WorkList& work, std::size_t* position);
 
 /// A byte range of the log that is not a valid event.
 struct DamagedRange {

@@ -15,6 +15,7 @@
 
 #include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
+#include "sil/sweep/manifest_schema.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace fs = std::filesystem;
@@ -32,7 +33,7 @@ void settle_manifest(const std::string& dir, const SweepRequest& request, const 
     if (check_plain_file(manifest_path) == PathKind::Regular) {
         SweepRequest existing;
         try {
-            existing = parse_manifest(read_small_file(manifest_path, kMaxManifestBytes));
+            existing = parse_manifest(read_small_file(manifest_path, manifest_max_bytes()));
         } catch (const std::exception& e) {
             throw ManifestMismatch(manifest_path + ": cannot be used as this sweep's manifest (" + e.what() +
                                    "); nothing was changed; use another --out directory or --force-new");

@@ -2,11 +2,13 @@
 #include "sil/sweep/sweep_manifest.hpp"
 
 #include <cmath>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
+#include "sil/sweep/manifest_schema.hpp"
 #include "sil/sweep/results_log.hpp"
 #include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
@@ -30,22 +32,6 @@ const json& member(const json& obj, const char* key) {
     const auto it = obj.find(key);
     if (it == obj.end()) fail(std::string("missing \"") + key + "\"");
     return *it;
-}
-
-double number(const json& obj, const char* key) {
-    const json& v = member(obj, key);
-    if (!v.is_number()) fail(std::string("\"") + key + "\" is not a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(std::string("\"") + key + "\" is not finite");
-    return d;
-}
-
-int integer(const json& v, const std::string& key, long long lo, long long hi) {
-    if (!v.is_number_integer()) fail("\"" + key + "\" holds a value that is not an integer");
-    const long long n = v.get<long long>();
-    if (n < lo || n > hi)
-        fail("\"" + key + "\" holds " + std::to_string(n) + ", not " + std::to_string(lo) + ".." + std::to_string(hi));
-    return static_cast<int>(n);
 }
 
 const json& array(const json& obj, const char* key) {
@@ -146,22 +132,37 @@ std::string manifest_json(const SweepRequest& r) {
 }
 
 SweepRequest parse_manifest(const std::string& text) {
-    if (text.size() > kMaxManifestBytes) {
-        fail(std::to_string(text.size()) + " bytes, more than the " + std::to_string(kMaxManifestBytes) +
+    if (text.size() > manifest_max_bytes()) {
+        fail(std::to_string(text.size()) + " bytes, more than the " + std::to_string(manifest_max_bytes()) +
              " a manifest may have");
     }
     const int depth = json_nesting_depth(text);
-    if (depth > kMaxManifestDepth) {
-        fail("nested " + std::to_string(depth) + " levels deep, more than the " + std::to_string(kMaxManifestDepth) +
+    if (depth > manifest_max_depth()) {
+        fail("nested " + std::to_string(depth) + " levels deep, more than the " + std::to_string(manifest_max_depth()) +
              " a manifest may have");
     }
     json doc;
+    std::vector<std::set<std::string>> keys;  // of each open object: a key twice is refused
+    std::string repeated;
+    const json::parser_callback_t no_repeats = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) {
+            keys.emplace_back();
+        } else if (event == json::parse_event_t::object_end) {
+            keys.pop_back();
+        } else if (event == json::parse_event_t::key && repeated.empty() &&
+                   !keys.back().insert(parsed.get<std::string>()).second) {
+            repeated = parsed.get<std::string>();
+        }
+        return true;
+    };
     try {
-        doc = json::parse(text);
+        doc = json::parse(text, no_repeats);
     } catch (const json::exception& e) {  // parse_error, out_of_range (number overflow), ...
         fail("not valid JSON (" + printable(e.what()) + ")");
     }
+    if (!repeated.empty()) fail("not valid JSON (the key \"" + printable(repeated) + "\" twice in one object)");
     if (!doc.is_object()) fail("not a JSON object");
+    // which format and version this is, before the schema of version 2 applies
     if (string_of(doc, "format") != kManifestFormat) fail(std::string("\"format\" is not \"") + kManifestFormat + "\"");
     const json& version = member(doc, "manifest_version");
     if (!version.is_number_integer()) fail("\"manifest_version\" is not an integer");
@@ -172,51 +173,58 @@ SweepRequest parse_manifest(const std::string& text) {
     if (version.get<long long>() != kManifestVersion) {
         fail("manifest_version " + version.dump() + " (this program reads " + std::to_string(kManifestVersion) + ")");
     }
-    if (integer(member(doc, "result_schema_version"), "result_schema_version", 0, 1000) != kResultSchemaVersion) {
-        fail("result_schema_version " + member(doc, "result_schema_version").dump() + " (this program writes " +
-             std::to_string(kResultSchemaVersion) + ")");
-    }
+    // formats/sweep_manifest.schema.json: every key, type and range (the tools apply the same file)
+    const std::string problem = manifest_schema_problem(text);
+    if (!problem.empty()) fail(problem);
+    // the rules a schema cannot state (the schema's x-libdock-rules, in its order)
     SweepRequest r;
-    for (const json& v : array(doc, "levels"))
-        r.levels.push_back(integer(v, "levels", 1, 3));
-    for (const json& v : array(doc, "method_ids"))
-        r.method_ids.push_back(integer(v, "method_ids", 1, kSweepMethodCount));
-    const json& names = array(doc, "methods");
-    if (names.size() != r.method_ids.size()) fail("methods and method_ids differ in length");
+    for (const json& v : doc.at("levels"))
+        r.levels.push_back(v.get<int>());
+    for (const json& v : doc.at("method_ids"))
+        r.method_ids.push_back(v.get<int>());
+    const json& names = doc.at("methods");
+    if (names.size() != r.method_ids.size()) fail("\"methods\" and \"method_ids\" disagree");
     for (std::size_t i = 0; i < names.size(); ++i) {
-        if (!names[i].is_string() || names[i].get<std::string>() != method_name(r.method_ids[i])) {
-            fail("methods and method_ids disagree");
-        }
+        if (names[i].get<std::string>() != method_name(r.method_ids[i]))
+            fail("\"methods\" and \"method_ids\" disagree");
     }
     r.currents_u_mps = number_list(doc, "currents_u_mps");
     r.currents_v_mps = number_list(doc, "currents_v_mps");
-    r.trials = integer(member(doc, "trials"), "trials", 1, 2147483647LL);
-    const json& start = member(doc, "start");
-    if (!start.is_object()) fail("\"start\" is not an object");
-    r.start_x_m = number(start, "x_m");
-    r.start_y_m = number(start, "y_m");
-    r.start_heading_rad = number(start, "heading_rad");
-    std::vector<std::string> settings;
-    for (const json& v : array(doc, "law_settings")) {
-        if (!v.is_string()) fail("\"law_settings\" holds a non-string");
-        settings.push_back(v.get<std::string>());
+    for (const char* key : {"currents_u_mps", "currents_v_mps"}) {
+        const std::vector<double>& axis = std::string(key) == "currents_u_mps" ? r.currents_u_mps : r.currents_v_mps;
+        for (std::size_t i = 1; i < axis.size(); ++i) {
+            if (!(axis[i] - axis[i - 1] >= kAxisTolerance)) fail(std::string("\"") + key + "\" does not ascend");
+        }
     }
+    if (r.grid_size() > kMaxGridSize)
+        fail("the current grid has more than " + std::to_string(kMaxGridSize) + " points");
+    if (doc.contains("grid_size") && doc.at("grid_size").get<std::size_t>() != r.grid_size()) {
+        fail("grid_size " + doc.at("grid_size").dump() + " does not match its own axes (" +
+             std::to_string(r.grid_size()) + ")");
+    }
+    r.trials = doc.at("trials").get<int>();
+    const json& start = doc.at("start");
+    r.start_x_m = start.at("x_m").get<double>();
+    r.start_y_m = start.at("y_m").get<double>();
+    r.start_heading_rad = start.at("heading_rad").get<double>();
+    r.station_estimate = doc.at("station_estimate").get<std::string>();
+    // "guidance" came after the first version-2 manifests: absent means the host library
+    r.guidance = doc.contains("guidance") ? doc.at("guidance").get<std::string>() : std::string("host");
+    const json& count = doc.at("run_count");
+    if (count.get<unsigned long long>() != r.run_count()) {
+        fail("run_count " + count.dump() + " does not match its own request (" + std::to_string(r.run_count()) + ")");
+    }
+    // libdock's parameter table (this program only): names, ranges, defaults, order, spelling
+    std::vector<std::string> settings = doc.at("law_settings").get<std::vector<std::string>>();
     try {
         r.law_settings = parse_law_settings_list(settings);
     } catch (const std::invalid_argument& e) {
         fail(std::string("\"law_settings\": ") + e.what());
     }
-    r.station_estimate = string_of(doc, "station_estimate");
-    // "guidance" came after the first version-2 manifests: absent means the host library
-    r.guidance = doc.contains("guidance") ? string_of(doc, "guidance") : std::string("host");
     try {
         validate_request(r);
     } catch (const std::invalid_argument& e) {
         fail(std::string("the request it describes is invalid: ") + e.what());
-    }
-    const json& count = member(doc, "run_count");
-    if (!count.is_number_unsigned() || count.get<unsigned long long>() != r.run_count()) {
-        fail("run_count " + count.dump() + " does not match its own request (" + std::to_string(r.run_count()) + ")");
     }
     return r;
 }

@@ -1,7 +1,9 @@
 // The sweep manifest (DIR/manifest.json): the request of a sweep, written once when the directory
 // is new and compared with the request on every resume. Read and written with nlohmann-json; the
 // text is checked for size and nesting depth before it is parsed, so no input can exhaust the
-// parser. Format "libdock-sweep-manifest", manifest_version 2 (docs/sweep.md, "Files").
+// parser. Format "libdock-sweep-manifest", manifest_version 2 (docs/sweep.md, "Files"), defined
+// once by formats/sweep_manifest.schema.json (sil/sweep/manifest_schema.hpp), which the tools
+// read too.
 #pragma once
 
 #include <cstddef>
@@ -13,16 +15,16 @@
 
 namespace sil {
 
-constexpr int kManifestVersion = 2;                 ///< this layout
-constexpr int kResultSchemaVersion = 2;             ///< run_result_t schema of the results log
-constexpr std::size_t kMaxManifestBytes = 1 << 20;  ///< a longer manifest.json is refused unread
-constexpr int kMaxManifestDepth = 16;               ///< deepest nesting of arrays / objects accepted (ours: 2)
+constexpr int kManifestVersion = 2;      ///< this layout
+constexpr int kResultSchemaVersion = 2;  ///< run_result_t schema of the results log
 
 /// manifest.json text of a request (deterministic: no clock, so equal requests give equal text).
 std::string manifest_json(const SweepRequest& request);
 
-/// Parses a manifest: checks size and nesting depth first, then the format name, the version
-/// (version 1 is refused by name), the result schema and every field's type and range, and that
+/// Parses a manifest: checks size and nesting depth first (the schema's limits), then the format
+/// name and the version (version 1 is refused by name), then the schema (every key, type and
+/// range), the schema's x-libdock-rules (names and ids agree, axes ascend, grid_size, run_count),
+/// the law settings through libdock's table (exactly as law_settings_text writes them), and that
 /// the request it describes is valid. Throws std::invalid_argument naming the problem.
 SweepRequest parse_manifest(const std::string& json_text);
 

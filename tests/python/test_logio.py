@@ -278,7 +278,7 @@ def test_manifest_checks_by_format_and_version(tmp_path):
         with pytest.raises(SweepError, match=match):
             load_manifest(str(tmp_path))
     refused({**good, "manifest_version": 1}, "manifest_version 1 .written by an older dock-sweep")
-    refused({**good, "manifest_version": "2"}, "manifest_version '2'")
+    refused({**good, "manifest_version": "2"}, '"manifest_version" is not an integer')
     refused({**good, "format": "x"}, '"format" is not')
     refused({**good, "trials": "2"}, '"trials" is not an integer')
     refused({**good, "trials": True}, '"trials" is not an integer')
@@ -288,7 +288,7 @@ def test_manifest_checks_by_format_and_version(tmp_path):
     refused({**good, "station_estimate": "gps"}, '"station_estimate"')
     refused({**good, "run_count": 17}, "run_count 17 does not match its own request .16.")
     refused({**good, "start": [0, 0]}, '"start" is not an object')
-    refused([1, 2], "expected a JSON object")
+    refused([1, 2], "not a JSON object")
     refused(b"[" * 30000, "nested 30000 levels deep, more than the 16")
     refused(b'{"format": "\xff"}', "not UTF-8")
     refused(b"{not json", r"not valid JSON \(line 1")

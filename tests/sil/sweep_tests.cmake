@@ -4,7 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)  # the contract fixtures' expected.json
 foreach(_suite test_sweep_request test_sweep_manifest test_results_log test_sweep_dir test_sweep_engine test_sweep_cli)
   sil_add_check_test(${_suite} "${CMAKE_CURRENT_LIST_DIR}/${_suite}.cpp")
-  target_link_libraries(${_suite} PRIVATE sil_cli nlohmann_json::nlohmann_json)
+  target_link_libraries(${_suite} PRIVATE sil_cli nlohmann_json::nlohmann_json libdock_formats)
   target_include_directories(${_suite} PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
   target_compile_definitions(${_suite} PRIVATE LIBDOCK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   set_tests_properties(sil.${_suite} PROPERTIES TIMEOUT 300)
@@ -44,3 +44,14 @@ set_tests_properties(sil.corruption_suite_fake PROPERTIES LABELS "sil;corruption
 add_test(NAME sil.corruption_suite
   COMMAND "${LIBDOCK_PYTHON}" "${_corruption}" "$<TARGET_FILE:dock-sweep>" "${CMAKE_CURRENT_BINARY_DIR}/corruption_real" --quick)
 set_tests_properties(sil.corruption_suite PROPERTIES LABELS "sil;corruption" TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# The agreement of the two readers of each format (tests/corruption/format_agreement.py): the same
+# corrupt manifests and results logs fed to dock-sweep's readers (format-probe) and the tools'
+# must be refused alike, for the same reason, and the same events kept.
+add_executable(format-probe "${CMAKE_CURRENT_LIST_DIR}/format_probe.cpp")
+target_link_libraries(format-probe PRIVATE sil_sweep nlohmann_json::nlohmann_json)
+set_target_properties(format-probe PROPERTIES BUILD_RPATH "${LIBDOCK_LCM_LIBDIR}")
+add_test(NAME sil.format_agreement
+  COMMAND "${LIBDOCK_PYTHON}" "${CMAKE_SOURCE_DIR}/tests/corruption/format_agreement.py" "$<TARGET_FILE:format-probe>"
+          "${CMAKE_CURRENT_BINARY_DIR}/format_agreement")
+set_tests_properties(sil.format_agreement PROPERTIES LABELS "sil;corruption" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

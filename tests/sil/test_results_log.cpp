@@ -3,10 +3,15 @@
 // and resumed through the engine.
 // Runs use the deterministic fake of sweep_fake_run.hpp; shared fixtures: sweep_fixtures.hpp.
 
+#include <cmath>
 #include <functional>
+#include <map>
 
+#include <libdock_formats/run_result_limits.hpp>
 #include <nlohmann/json.hpp>
 
+#include "sil/run/run_spec_check.hpp"
+#include "sil/run/scenario.hpp"
 #include "sil/sweep/results_log.hpp"
 
 #include "sweep_fixtures.hpp"  // last: it includes check.h
@@ -274,6 +279,37 @@ START_TEST(test_schema1_log_refused) {
 }
 END_TEST
 
+// The limits table (formats/run_result_limits.json) holds this program's caps: the run's own
+// limits and the Level 1 start perturbation, the event size limits, the schema it reads.
+START_TEST(test_limits_table_is_the_programs) {
+    const sil::ResultLimits& lim = sil::result_limits();
+    ck_assert_int_eq(lim.schema_version, 2);
+    ck_assert_int_eq(lim.max_channel_bytes, 256);
+    ck_assert_int_eq(lim.max_data_bytes, 1 << 20);
+    ck_assert(lim.level1_start_m == sil::start_perturbation::kPositionM);
+    ck_assert(lim.level1_heading_rad == sil::start_perturbation::kHeadingRad);
+    ck_assert(lim.current_tolerance_mps == 1e-9);  // the grid's rounding (sweep_request.cpp)
+    const nlohmann::json t = nlohmann::json::parse(libdock_formats::kRunResultLimits);
+    std::map<std::string, nlohmann::json> rows;
+    for (const auto& row : t["values"])
+        for (const auto& f : row["fields"])
+            rows[f.get<std::string>()] = row;
+    ck_assert(rows["dock_speed_mps"]["max"].get<double>() == sil::run_caps::kMaxDockSpeedMps);
+    ck_assert(rows["time_limit_s"]["max"].get<double>() == sil::run_caps::kMaxSimTimeS);
+    ck_assert(rows["start_x_m"]["max"].get<double>() ==
+              sil::run_caps::kMaxStartDistanceM + sil::start_perturbation::kPositionM);
+    // the table is read, not copied: each row's bound decides, just beyond it and at it
+    dock::run_result_t r = fake_run(sil::make_run_spec(small_request(), sil::WorkList(small_request()).at(0)));
+    ck_assert_text(sil::check_result_fields(r), "");
+    r.dock_speed_mps = std::nextafter(1.5, 2.0);
+    ck_assert_text(sil::check_result_fields(r), "u_dock not in (0, 1.5] m/s");
+    r.dock_speed_mps = 1.5;
+    ck_assert_text(sil::check_result_fields(r), "");
+    r.contact_steps = -1;
+    ck_assert_text(sil::check_result_fields(r), "contact steps -1 is negative");
+}
+END_TEST
+
 int main() {
     return run_suite("results_log", {
                                         {"torn_tail_mid_payload", test_torn_tail_mid_payload},
@@ -283,5 +319,6 @@ int main() {
                                         {"out_of_range_fields", test_out_of_range_fields},
                                         {"reader_contract_fixtures", test_reader_contract_fixtures},
                                         {"schema1_log_refused", test_schema1_log_refused},
+                                        {"limits_table_is_the_programs", test_limits_table_is_the_programs},
                                     });
 }

@@ -5,10 +5,17 @@
 
 #include <cstring>
 
+#include <libdock_formats/sweep_manifest_schema.hpp>
+#include <nlohmann/json.hpp>
+
+#include "sil/base/angle.hpp"
+#include "sil/run/run_spec_check.hpp"
+#include "sil/sweep/manifest_schema.hpp"
 #include "sil/sweep/sweep_manifest.hpp"
 #include "sil/vehicle/law_settings.hpp"
 
 #include "sweep_fixtures.hpp"  // last: it includes check.h
+#include "throws.hpp"
 
 using namespace sweep_test;
 
@@ -115,7 +122,13 @@ START_TEST(test_manifest_deep_nesting) {
     ck_assert_msg(msg.find("nested 30000 levels deep") != std::string::npos, "%s", msg.c_str());
     std::string just_ok = sil::manifest_json(small_request());
     just_ok.replace(just_ok.rfind('}'), 1, ", \"extra\": " + std::string(15, '[') + std::string(15, ']') + "}");
-    ck_assert(sil::request_differences(sil::parse_manifest(just_ok), small_request()).empty());  // 16 levels: read
+    msg.clear();
+    try {  // 16 levels: read (then refused by the schema, which has no "extra" key)
+        sil::parse_manifest(just_ok);
+    } catch (const std::invalid_argument& e) {
+        msg = e.what();
+    }
+    ck_assert_msg(msg == "manifest: unknown key \"extra\"", "%s", msg.c_str());
     just_ok.replace(just_ok.find(std::string(15, '[')), 15, std::string(16, '['));
     just_ok.replace(just_ok.find(std::string(15, ']')), 15, std::string(16, ']'));
     msg.clear();
@@ -278,11 +291,57 @@ START_TEST(test_law_settings) {
 }
 END_TEST
 
+// ---- the schema: formats/sweep_manifest.schema.json ----------------------------------------
+
+// The schema's numbers and lists are this program's (the request's caps, the run's start rule,
+// libdock's method names, the station estimates a run takes): the one definition and the code
+// that runs agree.
+START_TEST(test_schema_is_the_programs) {
+    const nlohmann::json s = nlohmann::json::parse(libdock_formats::kSweepManifestSchema);
+    const nlohmann::json& p = s.at("properties");
+    for (int id = 1; id <= sil::kSweepMethodCount; ++id)
+        ck_assert_text(p["methods"]["items"]["enum"][static_cast<std::size_t>(id - 1)].get<std::string>(),
+                       sil::method_name(id));
+    ck_assert_int_eq(p["methods"]["items"]["enum"].size(), sil::kSweepMethodCount);
+    ck_assert_int_eq(p["method_ids"]["items"]["maximum"].get<int>(), sil::kSweepMethodCount);
+    const nlohmann::json& start = p["start"]["properties"];
+    ck_assert(start["x_m"]["maximum"].get<double>() == sil::run_caps::kMaxStartXM);
+    ck_assert(start["x_m"]["minimum"].get<double>() == -sil::run_caps::kMaxStartDistanceM);
+    ck_assert(start["y_m"]["maximum"].get<double>() == sil::run_caps::kMaxStartDistanceM);
+    ck_assert(start["heading_rad"]["maximum"].get<double>() == sil::kPi + 1e-12);  // check_run_spec's bound
+    ck_assert_int_eq(p["currents_u_mps"]["maxItems"].get<std::size_t>(), sil::kMaxGridSize);
+    ck_assert_int_eq(p["grid_size"]["maximum"].get<std::size_t>(), sil::kMaxGridSize);
+    ck_assert_int_eq(p["run_count"]["maximum"].get<std::size_t>(), sil::kMaxRunCount);
+    ck_assert_int_eq(p["trials"]["maximum"].get<long long>(), 2147483647LL);
+    ck_assert_int_eq(sil::manifest_max_bytes(), 1 << 20);
+    ck_assert_int_eq(sil::manifest_max_depth(), 16);
+    // the currents' bound is the grid parser's: 5 m/s is read, a little more is refused
+    ck_assert(p["currents_u_mps"]["items"]["maximum"].get<double>() == 5.0);
+    ck_assert(sil::parse_current_axis("5")[0] == 5.0);
+    ck_assert(sil_test::throws<std::invalid_argument>([] { sil::parse_current_axis("5.0000001"); }));
+    // the station estimates are those a run takes (and "truth", Level 1's, is none of them)
+    for (const auto& name : p["station_estimate"]["enum"]) {
+        sil::RunSpec spec;
+        spec.method_id = 1;
+        spec.level = 2;
+        spec.station_estimate = name.get<std::string>();
+        sil::check_run_spec(spec);
+    }
+    ck_assert_int_eq(p["station_estimate"]["enum"].size(), 3);
+    // every key this program writes is a property of the schema, and the written text conforms
+    const nlohmann::json written = nlohmann::json::parse(sil::manifest_json(small_request()));
+    for (const auto& [key, value] : written.items())
+        ck_assert_msg(p.contains(key), "manifest_json writes \"%s\", which the schema lacks", key.c_str());
+    ck_assert_text(sil::manifest_schema_problem(sil::manifest_json(small_request())), "");
+}
+END_TEST
+
 int main() {
     return run_suite("sweep_manifest", {
                                            {"manifest_roundtrip", test_manifest_roundtrip},
                                            {"manifest_deep_nesting", test_manifest_deep_nesting},
                                            {"manifest_mismatch_error", test_manifest_mismatch_error},
                                            {"law_settings", test_law_settings},
+                                           {"schema_is_the_programs", test_schema_is_the_programs},
                                        });
 }

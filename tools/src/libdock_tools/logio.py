@@ -29,6 +29,7 @@ channel's type, is a LogError; an incomplete LAST event is a LogWarning.
 
 from __future__ import annotations
 
+import decimal
 import math
 import operator
 import os
@@ -40,6 +41,7 @@ import lcm
 import numpy as np
 
 from ._lcm import dock as _dock
+from . import formats
 from .constants import METHOD_NAMES, OUTCOME_NAMES
 
 SYNC_WORD = 0xEDA1DA01
@@ -48,12 +50,15 @@ _HEADER = struct.Struct(">IqqII")
 HEADER_SIZE = _HEADER.size  # 28 bytes
 MAX_CHANNEL_LENGTH = 256     # LCM channel names are short (LCM limits them to 63 characters)
 MAX_DATA_LENGTH = 1 << 28    # 256 MiB: anything larger is a damaged length field (run logs)
-MAX_RESULT_DATA_LENGTH = 1 << 20  # 1 MiB: a RUN_RESULT event is about 393 bytes
 RESULTS_CHANNEL = "RUN_RESULT"
 
+# The results log's limits: formats/run_result_limits.json (dock-sweep reads the same table).
+_LIMITS = formats.result_limits()
+MAX_RESULT_CHANNEL_LENGTH = _LIMITS["event"]["max_channel_bytes"]
+MAX_RESULT_DATA_LENGTH = _LIMITS["event"]["max_data_bytes"]  # a RUN_RESULT event is about 393 bytes
 # LCM fingerprint of the schema 1 layout of dock.run_result_t (before schema 2 recorded the
 # vehicle's {B} pose at each section): such events are refused by name, not reported as damage.
-RUN_RESULT_SCHEMA1_FINGERPRINT = bytes.fromhex("c697ed15ddaaae2d")
+RUN_RESULT_SCHEMA1_FINGERPRINT = bytes.fromhex(_LIMITS["schema1_fingerprint"])
 
 # Channel -> generated message type (docs/design.md, lcmtypes/*.lcm).
 CHANNEL_TYPES = {
@@ -262,37 +267,79 @@ RESULT_DTYPE = message_dtype(_dock.run_result_t)
 # --- the results-log reader contract --------------------------------------------------------
 
 _RR = _dock.run_result_t
-_RR_DOUBLES = [n for n, t in zip(_RR.__slots__, _RR.__typenames__) if t == "double"]
-_RR_STRINGS = [n for n, t in zip(_RR.__slots__, _RR.__typenames__) if t == "string"]
+_RR_TYPES = dict(zip(_RR.__slots__, _RR.__typenames__))
+_RR_DOUBLES = [n for n, t in _RR_TYPES.items() if t == "double"]
+_RR_STRINGS = [n for n, t in _RR_TYPES.items() if t == "string"]
 _RR_EMPTY_LEN = len(_RR().encode())  # encoded size with every string empty
-_MOUTH_FIELDS = [n for n in _RR.__slots__ if n.startswith("mouth_") and n != "mouth_crossed"]
-_THROAT_FIELDS = [n for n in _RR.__slots__ if n.startswith("throat_") and n != "throat_crossed"]
 _METHOD_NAMES = METHOD_NAMES  # libdock's table (constants.py, checked against dock_law.h by a test)
 _OUTCOME_NAMES = tuple(OUTCOME_NAMES[k] for k in sorted(OUTCOME_NAMES))  # sil/outcome.hpp, checked by a test
-_STATION_ESTIMATES = ("truth", "fixes", "fixes-gated", "filtered")
-MAX_SIM_TIME_S = 36000.0     # sil::run_caps::kMaxSimTimeS
-MAX_DOCK_SPEED_MPS = 1.5     # sil::run_caps::kMaxDockSpeedMps
-MAX_START_M = 5000.0 + 0.5   # 5 km box plus the Level 1 start perturbation
-LEVEL1_START_M = 0.5         # Level 1 start perturbation, x and y [m]
-LEVEL1_HEADING_RAD = math.pi / 180.0  # and heading [rad]
+
+
+class LimitsTableError(Exception):
+    """formats/run_result_limits.json names something dock.run_result_t does not have."""
+
+
+def _field(name):
+    if name not in _RR_TYPES:
+        raise LimitsTableError(f"run_result_limits.json names a field '{name}' that dock.run_result_t does not have")
+    return name
+
+
+def _rows(rows):
+    out = []
+    for row in rows:
+        fields = [_field(f) for f in row["fields"]]
+        for f in fields:
+            if _RR_TYPES[f] == "string":
+                raise LimitsTableError(f"run_result_limits.json: a range row names the string field '{f}'")
+            if _RR_TYPES[f] in ("double", "float") and "{value}" in row["message"]:
+                raise LimitsTableError(f"run_result_limits.json: {{value}} in the message of a row over the "
+                                       f"non-integer field '{f}'")
+        out.append((fields, row.get("min"), bool(row.get("min_exclusive", False)), row.get("max"),
+                    bool(row.get("max_exclusive", False)), bool(row.get("abs", False)), row["message"]))
+    return out
+
+
+_IDENTITY_ROWS = _rows(_LIMITS["identity"])
+_VALUE_ROWS = _rows(_LIMITS["values"])
+_SECTIONS = [(_field(s["flag"]), [n for n in _RR.__slots__ if n.startswith(s["prefix"]) and n != s["flag"]],
+              s["message"]) for s in _LIMITS["sections"]]
+_STATION_ESTIMATES = tuple(_LIMITS["station_estimate"]["names"])
+_LEVEL1_ESTIMATE = _LIMITS["station_estimate"]["level1"]
+_ESTIMATE_LIST = ", ".join(_STATION_ESTIMATES[:-1]) + " or " + _STATION_ESTIMATES[-1]
+_AGAINST = _LIMITS["against_manifest"]
+LEVEL1_START_M = _AGAINST["level1_start_perturbation_m"]                   # Level 1 start perturbation [m]
+LEVEL1_HEADING_RAD = _AGAINST["level1_heading_perturbation_deg"] * math.pi / 180.0  # and heading [rad]
+
+
+def _check_rows(rows, r):
+    for fields, lo, lo_x, hi, hi_x, use_abs, message in rows:
+        for f in fields:
+            raw = getattr(r, f)
+            v = abs(raw) if use_abs else raw
+            low = lo is not None and (not v > lo if lo_x else not v >= lo)
+            high = hi is not None and (not v < hi if hi_x else not v <= hi)
+            if low or high:
+                return message.replace("{value}", str(int(raw)))
+    return ""
 
 
 def check_result_fields(r) -> str:
-    """The checks every result read back must pass by itself (sil::check_result_fields): '' when it
-    passes, else the first failed rule."""
-    if r.schema_version != 2:
-        return f"schema_version {r.schema_version} is not 2"
-    if not 1 <= r.level <= 3:
-        return f"level {r.level} is not 1, 2 or 3"
+    """The checks every result read back must pass by itself, in the order of the limits table
+    (formats/run_result_limits.json; sil::check_result_fields): '' when it passes, else the first
+    failed rule."""
+    problem = _check_rows(_IDENTITY_ROWS, r)
+    if problem:
+        return problem
     name = _METHOD_NAMES.get(r.method_id)
     if name is None:
-        return f"method id {r.method_id} is not 1..7"
+        return f"method id {r.method_id} is not 1..{len(_METHOD_NAMES)}"
     if r.method != name:
-        return f"method name '{r.method}' is not that of method id {r.method_id}"
-    if not 0 <= r.outcome <= 5:
-        return f"outcome code {r.outcome} is not 0..5"
+        return f"method name '{printable(r.method)}' is not that of method id {r.method_id}"
+    if not 0 <= r.outcome < len(_OUTCOME_NAMES):
+        return f"outcome code {r.outcome} is not 0..{len(_OUTCOME_NAMES) - 1}"
     if r.outcome_name != _OUTCOME_NAMES[r.outcome]:
-        return f"outcome name '{r.outcome_name}' is not that of outcome code {r.outcome}"
+        return f"outcome name '{printable(r.outcome_name)}' is not that of outcome code {r.outcome}"
     if r.mouth_crossed not in (0, 1) or r.throat_crossed not in (0, 1):
         return f"crossing flags must be 0 or 1 (mouth {r.mouth_crossed}, throat {r.throat_crossed})"
     if r.outcome == 0 and not (r.mouth_crossed and r.throat_crossed):
@@ -302,34 +349,17 @@ def check_result_fields(r) -> str:
     for f in _RR_DOUBLES:
         if not math.isfinite(getattr(r, f)):
             return "a value that is not finite"
-    if not r.mouth_crossed and any(getattr(r, f) != 0.0 for f in _MOUTH_FIELDS):
-        return "mouth not crossed but mouth section values set"
-    if not r.throat_crossed and any(getattr(r, f) != 0.0 for f in _THROAT_FIELDS):
-        return "throat not crossed but throat section values set"
-    if r.trial < 0:
-        return f"trial {r.trial} is negative"
-    if r.current_index < -1:
-        return f"current index {r.current_index} is below -1"
-    if r.contact_steps < 0:
-        return f"contact steps {r.contact_steps} is negative"
-    if abs(r.current_x_mps) > 5.0 or abs(r.current_y_mps) > 5.0:
-        return "current beyond +-5 m/s"
-    if abs(r.start_x_m) > MAX_START_M or abs(r.start_y_m) > MAX_START_M:
-        return "start beyond 5 km"
-    if not 0.0 < r.dock_speed_mps <= MAX_DOCK_SPEED_MPS:
-        return "u_dock not in (0, 1.5] m/s"
-    if not 0.0 < r.time_limit_s <= MAX_SIM_TIME_S:
-        return "time limit not in (0, 36000] s"
-    if r.sim_time_s < 0.0:
-        return "negative sim time"
-    if not r.vehicle_mass_kg > 0.0:
-        return "vehicle mass not > 0"
-    if r.wall_time_s < 0.0:
-        return "negative wall time"
+    for flag, fields, message in _SECTIONS:
+        if not getattr(r, flag) and any(getattr(r, f) != 0.0 for f in fields):
+            return message
+    problem = _check_rows(_VALUE_ROWS, r)
+    if problem:
+        return problem
     if r.station_estimate not in _STATION_ESTIMATES:
-        return f"station estimate '{r.station_estimate}' is not truth, fixes, fixes-gated or filtered"
-    if (r.level == 1) != (r.station_estimate == "truth"):
-        return f"station estimate '{r.station_estimate}' at level {r.level} (truth at level 1 only)"
+        return f"station estimate '{printable(r.station_estimate)}' is not {_ESTIMATE_LIST}"
+    if (r.level == 1) != (r.station_estimate == _LEVEL1_ESTIMATE):
+        return (f"station estimate '{printable(r.station_estimate)}' at level {r.level} ({_LEVEL1_ESTIMATE} at level 1 "
+                f"only)")
     return ""
 
 
@@ -337,30 +367,67 @@ def _wrap_pi(a):
     return math.atan2(math.sin(a), math.cos(a))
 
 
+def format_number(v) -> str:
+    """A double as dock-sweep's messages write it (sil::format_number, std::to_chars): the shortest
+    digits that read back as the same double, fixed or scientific, whichever is shorter (fixed on a
+    tie), e.g. -41, 0.1, 1e-05."""
+    v = float(v)
+    if not math.isfinite(v):
+        return "nan" if v != v else ("-inf" if v < 0 else "inf")
+    if v == 0.0:
+        return "-0" if math.copysign(1.0, v) < 0 else "0"
+    sign, digits, exp = decimal.Decimal(repr(abs(v))).as_tuple()
+    digits = list(digits)
+    while len(digits) > 1 and digits[-1] == 0:
+        digits.pop()
+        exp += 1
+    n, ds = len(digits), "".join(map(str, digits))
+    e10 = exp + n - 1
+    sci = ds[0] + ("." + ds[1:] if n > 1 else "") + ("e-" if e10 < 0 else "e+") + f"{abs(e10):02d}"
+    if exp >= 0:
+        fixed = ds + "0" * exp
+    elif -exp < n:
+        fixed = ds[:n + exp] + "." + ds[n + exp:]
+    else:
+        fixed = "0." + "0" * (-exp - n) + ds
+    return ("-" if v < 0 else "") + (fixed if len(fixed) <= len(sci) else sci)
+
+
+def printable(text) -> str:
+    """Text (str, as UTF-8, or bytes) with every byte outside printable ASCII written as \\xNN, as
+    dock-sweep's messages quote input (sil::printable)."""
+    raw = text.encode("utf-8") if isinstance(text, str) else bytes(text)
+    return "".join(chr(b) if 0x20 <= b < 0x7F else f"\\x{b:02x}" for b in raw)
+
+
 def check_result_against(r, manifest) -> str:
-    """The checks against a sweep's manifest (a dict from sweep.load_manifest, version 2):
-    sil::check_result_against. '' when it passes, else the reason."""
+    """The checks against a sweep's manifest (a dict from sweep.load_manifest, version 2), with the
+    table's tolerances: sil::check_result_against. '' when it passes, else the reason."""
     key = f"{r.level}:{_METHOD_NAMES.get(r.method_id, r.method_id)}:{r.current_index}:{r.trial}"
     u, v = manifest["currents_u_mps"], manifest["currents_v_mps"]
     if (r.level not in manifest["levels"] or r.method_id not in manifest["method_ids"]
             or not 0 <= r.current_index < len(u) * len(v) or not 0 <= r.trial < manifest["trials"]):
         return f"run {key} is not part of this sweep"
     cu, cv = u[r.current_index // len(v)], v[r.current_index % len(v)]
-    if not (abs(cu - r.current_x_mps) <= 1e-9 and abs(cv - r.current_y_mps) <= 1e-9):
-        return f"run {key} has current {r.current_x_mps!r},{r.current_y_mps!r}, not the grid's {cu!r},{cv!r}"
+    tol = _AGAINST["current_tolerance_mps"]
+    if not (abs(cu - r.current_x_mps) <= tol and abs(cv - r.current_y_mps) <= tol):
+        return (f"run {key} has current {format_number(r.current_x_mps)},{format_number(r.current_y_mps)}, not the "
+                f"grid's {format_number(cu)},{format_number(cv)}")
     st = manifest["start"]
-    dp = LEVEL1_START_M + 1e-9 if r.level == 1 else 1e-9
-    dh = LEVEL1_HEADING_RAD + 1e-12 if r.level == 1 else 1e-12
+    dp = LEVEL1_START_M + _AGAINST["start_tolerance_m"] if r.level == 1 else _AGAINST["start_tolerance_m"]
+    dh = (LEVEL1_HEADING_RAD + _AGAINST["heading_tolerance_rad"] if r.level == 1
+          else _AGAINST["heading_tolerance_rad"])
     if not (abs(r.start_x_m - st["x_m"]) <= dp and abs(r.start_y_m - st["y_m"]) <= dp
             and abs(_wrap_pi(r.start_heading_rad - st["heading_rad"])) <= dh):
-        return f"run {key} started at {r.start_x_m!r},{r.start_y_m!r}, not at the manifest's start"
-    estimate = "truth" if r.level == 1 else manifest["station_estimate"]
+        return (f"run {key} started at {format_number(r.start_x_m)},{format_number(r.start_y_m)}, not at the "
+                f"manifest's start")
+    estimate = _LEVEL1_ESTIMATE if r.level == 1 else manifest["station_estimate"]
     if r.station_estimate != estimate:
-        return f"run {key} has station estimate '{r.station_estimate}', the manifest '{estimate}'"
+        return f"run {key} has station estimate '{printable(r.station_estimate)}', the manifest '{estimate}'"
     prefix = _METHOD_NAMES[r.method_id] + "."
     settings = ";".join(s for s in manifest["law_settings"] if s.startswith(prefix))
     if r.law_settings != settings:
-        return f"run {key} has law settings '{r.law_settings}', the manifest '{settings}'"
+        return f"run {key} has law settings '{printable(r.law_settings)}', the manifest '{settings}'"
     return ""
 
 
@@ -404,7 +471,7 @@ def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
             sync, _num, _ts, chlen, dlen = unpack(data, pos)
             if sync != SYNC_WORD:
                 problem = "bad sync word"
-            elif not 0 < chlen <= MAX_CHANNEL_LENGTH or dlen > MAX_RESULT_DATA_LENGTH:
+            elif not 0 < chlen <= MAX_RESULT_CHANNEL_LENGTH or dlen > MAX_RESULT_DATA_LENGTH:
                 c, d = struct.unpack_from(">ii", data, pos + 20)
                 problem = f"implausible event lengths (channel {c}, data {d})"
             else:
@@ -414,7 +481,7 @@ def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
                     torn = data.find(SYNC_BYTES, pos + 1) == -1 and chan.startswith(channel)
                     problem = f"torn event ({left} of {total} bytes)"
                 elif channel != chan:
-                    problem = f"event on channel '{channel.decode('latin-1')}', not {RESULTS_CHANNEL}"
+                    problem = f"event on channel '{printable(channel)}', not {RESULTS_CHANNEL}"
                 else:
                     payload = data[pos + HEADER_SIZE + chlen:pos + total]
                     if payload[:8] == RUN_RESULT_SCHEMA1_FINGERPRINT:

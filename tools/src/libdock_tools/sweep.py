@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import analysis
-from .constants import METHOD_IDS, OUTCOME_CODES, OUTCOME_NAMES
+from . import analysis, formats
+from .constants import METHOD_IDS, METHOD_NAMES, OUTCOME_CODES, OUTCOME_NAMES
 from .logio import LogError, LogWarning, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
@@ -50,8 +50,10 @@ def _find_results(path):
 MANIFEST_FORMAT = "libdock-sweep-manifest"
 MANIFEST_VERSION = 2                 # the layout dock-sweep writes (docs/sweep.md, "Files")
 RESULT_SCHEMA_VERSION = 2
-MAX_MANIFEST_BYTES = 1 << 20         # as dock-sweep: a longer manifest.json is refused unread
-MAX_MANIFEST_DEPTH = 16              # deepest nesting read (dock-sweep's manifest has 2)
+# The size and nesting limits, the keys, types and ranges: formats/sweep_manifest.schema.json.
+MAX_MANIFEST_BYTES, MAX_MANIFEST_DEPTH = formats.manifest_limits()
+MAX_GRID_POINTS = 32767              # current_index is an int16 in run_result_t
+AXIS_TOLERANCE_MPS = 1e-9            # grid values are 1e-9 m/s apart at least
 
 
 def json_nesting_depth(text):
@@ -80,70 +82,87 @@ def _is_int(v):
     return isinstance(v, int) and not isinstance(v, bool)
 
 
-def _is_num(v):
-    return (isinstance(v, (int, float)) and not isinstance(v, bool)) and np.isfinite(v)
+def manifest_problem(m) -> str:
+    """'' when a parsed manifest is one these tools can read, else the first rule broken, in the
+    order dock-sweep reads it (sil::parse_manifest): the format name, manifest_version 2 (1 refused
+    by name), the schema (formats/sweep_manifest.schema.json: every key, type and range, the law
+    settings' methods), then the schema's x-libdock-rules: names and ids agree, the axes ascend,
+    grid_size and run_count are their own request's. (dock-sweep also reads each law setting
+    through libdock's parameter table, which the tools do not carry: docs/sweep.md.)"""
+    if not isinstance(m, dict):
+        return "not a JSON object"
+    if "format" not in m:
+        return 'missing "format"'
+    if not isinstance(m["format"], str):
+        return '"format" is not a string'
+    if m["format"] != MANIFEST_FORMAT:
+        return f'"format" is not "{MANIFEST_FORMAT}"'
+    if "manifest_version" not in m:
+        return 'missing "manifest_version"'
+    version = m["manifest_version"]
+    if not _is_int(version):
+        return '"manifest_version" is not an integer'
+    if version == 1:
+        return ("manifest_version 1 (written by an older dock-sweep, before law settings and the station estimate "
+                "were recorded); these tools read version 2: re-run the sweep with this version")
+    if version != MANIFEST_VERSION:
+        return f"manifest_version {version} (these tools read {MANIFEST_VERSION})"
+    problem = formats.manifest_schema_problem(m)
+    if problem:
+        return problem
+    ids, names = m["method_ids"], m["methods"]
+    if len(names) != len(ids) or any(METHOD_NAMES[i] != n for i, n in zip(ids, names)):
+        return '"methods" and "method_ids" disagree'
+    for key in ("currents_u_mps", "currents_v_mps"):
+        axis = m[key]
+        if any(not b - a >= AXIS_TOLERANCE_MPS for a, b in zip(axis, axis[1:])):
+            return f'"{key}" does not ascend'
+    grid = len(m["currents_u_mps"]) * len(m["currents_v_mps"])
+    if grid > MAX_GRID_POINTS:
+        return f"the current grid has more than {MAX_GRID_POINTS} points"
+    if "grid_size" in m and m["grid_size"] != grid:
+        return f"grid_size {m['grid_size']} does not match its own axes ({grid})"
+    count = len(m["levels"]) * len(ids) * grid * m["trials"]
+    if m["run_count"] != count:
+        return f"run_count {m['run_count']} does not match its own request ({count})"
+    return ""
 
 
 def check_manifest(m, mpath):
-    """Checks a parsed manifest by format and version, as dock-sweep does (sil::parse_manifest):
-    format name, manifest_version 2 (1 is refused by name), result schema 2, each field's type and
-    range, run_count. Raises SweepError naming the file and the field."""
-    def bad(why):
-        raise SweepError(f"{mpath}: {why}")
-    if not isinstance(m, dict):
-        bad("expected a JSON object at the top level")
-    if m.get("format") != MANIFEST_FORMAT:
-        bad(f'"format" is not "{MANIFEST_FORMAT}"')
-    version = m.get("manifest_version")
-    if version == 1 and _is_int(version):
-        bad("manifest_version 1 (written by an older dock-sweep, before law settings and the station estimate "
-            "were recorded); these tools read version 2: re-run the sweep with this version")
-    if not _is_int(version) or version != MANIFEST_VERSION:
-        bad(f"manifest_version {version!r} (these tools read {MANIFEST_VERSION})")
-    if m.get("result_schema_version") != RESULT_SCHEMA_VERSION or not _is_int(m.get("result_schema_version")):
-        bad(f"result_schema_version {m.get('result_schema_version')!r} (these tools read {RESULT_SCHEMA_VERSION})")
-
-    def int_list(key, lo, hi):
-        v = m.get(key)
-        if not isinstance(v, list) or not v or not all(_is_int(x) and lo <= x <= hi for x in v) or len(set(v)) != len(v):
-            bad(f'"{key}" is not a list of distinct integers {lo}..{hi}')
-        return v
-
-    def num_list(key):
-        v = m.get(key)
-        if not isinstance(v, list) or not v or not all(_is_num(x) and abs(x) <= 5.0 for x in v) \
-                or any(b - a < 1e-9 for a, b in zip(v, v[1:])):
-            bad(f'"{key}" is not an ascending list of currents within +-5 m/s')
-        return v
-
-    int_list("levels", 1, 3)
-    ids = int_list("method_ids", 1, 7)
-    names = m.get("methods")
-    if not isinstance(names, list) or [METHOD_IDS.get(n) if isinstance(n, str) else None for n in names] != ids:
-        bad('"methods" and "method_ids" disagree')
-    u, v = num_list("currents_u_mps"), num_list("currents_v_mps")
-    trials = m.get("trials")
-    if not _is_int(trials) or trials < 1:
-        bad('"trials" is not an integer >= 1')
-    st = m.get("start")
-    if not isinstance(st, dict) or not all(_is_num(st.get(k)) for k in ("x_m", "y_m", "heading_rad")):
-        bad('"start" is not an object with finite x_m, y_m, heading_rad')
-    ls = m.get("law_settings")
-    if not isinstance(ls, list) or not all(isinstance(x, str) and "." in x and "=" in x for x in ls):
-        bad('"law_settings" is not a list of "method.param=value" strings')
-    if m.get("station_estimate") not in ("fixes", "fixes-gated", "filtered"):
-        bad('"station_estimate" is not "fixes", "fixes-gated" or "filtered"')
-    if m.get("guidance", "host") not in ("host", "pil"):
-        bad('"guidance" is not "host" or "pil"')
-    count = len(m["levels"]) * len(ids) * len(u) * len(v) * trials
-    if m.get("run_count") != count or not _is_int(m.get("run_count")):
-        bad(f"run_count {m.get('run_count')!r} does not match its own request ({count})")
+    """Checks a parsed manifest (manifest_problem); returns it. Raises SweepError naming the file
+    and the rule."""
+    problem = manifest_problem(m)
+    if problem:
+        raise SweepError(f"{mpath}: {problem}")
     return m
 
 
+def parse_manifest_text(raw: bytes):
+    """(manifest, '') or (None, reason) for a manifest's bytes, read as dock-sweep reads them: the
+    size and nesting limits before parsing, nlohmann-json's reading of the text, then
+    manifest_problem."""
+    if len(raw) > MAX_MANIFEST_BYTES:
+        return None, f"{len(raw)} bytes, more than the {MAX_MANIFEST_BYTES} a manifest may have"
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        return None, f"not valid JSON (not UTF-8 text: byte {exc.start})"
+    depth = json_nesting_depth(text)
+    if depth > MAX_MANIFEST_DEPTH:
+        return None, f"nested {depth} levels deep, more than the {MAX_MANIFEST_DEPTH} a manifest may have"
+    try:
+        m = formats.parse_json(text)
+    except json.JSONDecodeError as exc:
+        return None, f"not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})"
+    except ValueError as exc:  # NaN, an overflowing number, an integer with too many digits
+        return None, f"not valid JSON ({exc})"
+    problem = manifest_problem(m)
+    return (None, problem) if problem else (m, "")
+
+
 def load_manifest(sweep_dir):
-    """Reads and checks <sweep_dir>/manifest.json (check_manifest); returns ({}, note) when it is
-    absent. Size and nesting depth are checked before the JSON is parsed."""
+    """Reads and checks <sweep_dir>/manifest.json (parse_manifest_text); returns ({}, note) when it
+    is absent. Size and nesting depth are checked before the JSON is parsed."""
     mpath = os.path.join(sweep_dir, "manifest.json")
     if os.path.islink(mpath):
         raise SweepError(f"{mpath}: a symbolic link; a sweep directory holds its own files (dock-sweep refuses "
@@ -157,20 +176,10 @@ def load_manifest(sweep_dir):
         raise SweepError(f"{mpath}: cannot read ({exc.strerror})") from None
     if len(raw) > MAX_MANIFEST_BYTES:
         raise SweepError(f"{mpath}: longer than {MAX_MANIFEST_BYTES} bytes, not a manifest")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise SweepError(f"{mpath}: not UTF-8 text (byte {exc.start})") from None
-    depth = json_nesting_depth(text)
-    if depth > MAX_MANIFEST_DEPTH:
-        raise SweepError(f"{mpath}: nested {depth} levels deep, more than the {MAX_MANIFEST_DEPTH} a manifest may have")
-    try:
-        m = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise SweepError(f"{mpath}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})") from None
-    except ValueError as exc:  # e.g. an integer with too many digits
-        raise SweepError(f"{mpath}: not valid JSON ({exc})") from None
-    return check_manifest(m, mpath), None
+    m, problem = parse_manifest_text(raw)
+    if problem:
+        raise SweepError(f"{mpath}: {problem}")
+    return m, None
 
 
 def load_sweep(path) -> Sweep:

@@ -1,0 +1,75 @@
+"""The tools read the formats from their one definitions (formats/): the package's copy is the
+file, the schema's and the table's names are the tools' own lists (the same cases against
+dock-sweep's reader: tests/corruption/format_agreement.py)."""
+
+import json
+import math
+import os
+
+import pytest
+
+from libdock_tools import constants, formats, logio
+from libdock_tools._lcm import dock
+from libdock_tools.sweep import manifest_problem
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CONTRACT = os.path.join(ROOT, "tests", "data", "contract")
+
+
+def good():
+    return json.load(open(os.path.join(CONTRACT, "manifest.json")))
+
+
+@pytest.mark.parametrize("name", [formats.MANIFEST_SCHEMA_FILE, formats.RESULT_LIMITS_FILE])
+def test_the_package_holds_the_definition_itself(name):
+    # scripts/setup.sh copies formats/*.json into the package; a stale copy is a set-up to re-run
+    with open(os.path.join(ROOT, "formats", name), encoding="utf-8") as fh:
+        assert formats.read_definition(name) == fh.read(), f"re-run scripts/setup.sh: _formats/{name} is stale"
+
+
+def test_the_schemas_lists_are_the_tools_lists():
+    s = formats.manifest_schema()
+    assert s["properties"]["methods"]["items"]["enum"] == [constants.METHOD_NAMES[i] for i in sorted(constants.METHOD_NAMES)]
+    assert s["properties"]["method_ids"]["items"]["maximum"] == len(constants.METHOD_NAMES)
+    assert [r["description"].split(" of ")[1].split(",")[0] for r in s["allOf"]] == list(constants.METHOD_IDS)
+    assert set(s["required"]) <= set(s["properties"])
+    # every property has the description the readers' messages are made of
+    assert all("description" in p for p in s["properties"].values())
+
+
+def test_the_limits_name_fields_of_the_lcm_type():
+    lim = formats.result_limits()
+    slots = set(dock.run_result_t.__slots__)
+    for row in lim["identity"] + lim["values"]:
+        assert set(row["fields"]) <= slots, row
+    assert lim["station_estimate"]["field"] in slots
+    assert all(s["flag"] in slots for s in lim["sections"])
+    assert lim["schema_version"] == 2 and lim["event"]["max_data_bytes"] == logio.MAX_RESULT_DATA_LENGTH
+
+
+def test_a_row_of_the_table_is_what_the_reader_applies(monkeypatch):
+    # the table is read, not copied: a row changed in it changes the verdict
+    r = dock.run_result_t.decode(open(os.path.join(CONTRACT, "clean.events"), "rb").read()[38:])
+    assert logio.check_result_fields(r) == ""
+    rows = [(f, lo, lx, 10.0, hx, a, m) if f == ["sim_time_s"] else (f, lo, lx, hi, hx, a, m)
+            for f, lo, lx, hi, hx, a, m in logio._VALUE_ROWS]
+    monkeypatch.setattr(logio, "_VALUE_ROWS", rows)
+    r.sim_time_s = 10.5
+    assert logio.check_result_fields(r) == "negative sim time"
+
+
+def test_ecmascript_end_of_string():
+    # Python's '$' matches before a final newline; the schema's (valijson's std::regex) does not
+    assert "is not a list" in manifest_problem({**good(), "law_settings": ["pgcc.lookahead_m=4\n"]})
+    assert manifest_problem({**good(), "law_settings": ["pgcc.lookahead_m=4"]}) == ""
+
+
+def test_integers_are_written_without_a_fraction():
+    assert manifest_problem({**good(), "trials": 2.0}).startswith('"trials" is not an integer')
+    assert manifest_problem({**good(), "result_schema_version": 2.0}).startswith('"result_schema_version" is not 2')
+
+
+def test_messages_write_numbers_as_dock_sweep_does():
+    assert [logio.format_number(v) for v in (-41.0, 0.1, 1e-05, 0.0001, 5000.5, -0.0, 1e22, 123456789012345680.0)] \
+        == ["-41", "0.1", "1e-05", "1e-04", "5000.5", "-0", "1e+22", "123456789012345680"]
+    assert logio.format_number(math.pi) == repr(math.pi)
