@@ -200,8 +200,13 @@ std::string law_settings_text(const std::vector<LawSetting>& settings) {
 
 std::vector<LawSetting> parse_law_settings_list(const std::vector<std::string>& items) {
     std::vector<LawSetting> parsed;
-    for (const std::string& s : items)
+    for (const std::string& s : items) {
         parsed.push_back(parse_law_setting(s));
+        const std::string canonical = law_setting_text(parsed.back());
+        if (s != canonical) {  // one spelling per value: the results carry law_setting_text's
+            throw std::invalid_argument("'" + s + "' is not in the canonical form ('" + canonical + "')");
+        }
+    }
     std::vector<LawSetting> norm = normalise_law_settings(parsed);
     if (norm.size() != parsed.size() || law_settings_text(norm) != law_settings_text(parsed)) {
         throw std::invalid_argument("not in the canonical form (table order, no defaults, no repeats)");

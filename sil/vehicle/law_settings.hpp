@@ -46,7 +46,9 @@ std::vector<LawSetting> normalise_law_settings(const std::vector<LawSetting>& se
 /// float, choice parameters by name), in the order given.
 std::string law_settings_text(const std::vector<LawSetting>& settings);
 
-/// Parses law_settings_text's output back (the manifest's list); throws std::invalid_argument.
+/// Parses law_settings_text's output back (the manifest's list): each item exactly as
+/// law_setting_text writes it, the list as normalise_law_settings leaves it; throws
+/// std::invalid_argument.
 std::vector<LawSetting> parse_law_settings_list(const std::vector<std::string>& items);
 
 /// The text of one setting: "method.param=value".

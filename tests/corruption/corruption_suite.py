@@ -308,6 +308,12 @@ class Suite:
             "deep-object-nesting": b'{"a":' * 5000, "huge-number": mf(trials=10 ** 400),
             "nul-bytes": b"\x00" * 64, "not-utf8": b'{"format": "\xff\xfe"}',
         }
+        # issue 18, item 12: edits dock-sweep and the tools read differently before (formats/README.md)
+        bad_manifests.update({
+            "law-setting-spelt-otherwise": mf(law_settings=["pgcc.lookahead_m=4.0"]),
+            "law-setting-of-another-method": mf(law_settings=["fuzzy.max_rate_rad_s=0.2"]),
+            "misspelt-key": mf(guidnce="pil"), "start-at-the-station": mf(start={"x_m": 0.0, "y_m": 0.0, "heading_rad": 0.0}),
+        })
         for mname, text in bad_manifests.items():
             self.case(f"manifest-{mname}", "manifest", log=ref, manifest=text)
 

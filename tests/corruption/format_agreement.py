@@ -175,8 +175,9 @@ class Agreement:
         M("axis-too-close", self.edit(currents_u_mps=[-0.1, -0.1 + 1e-10]), want="refuse")
         M("grid-size", self.edit(grid_size=5), want="refuse")
         M("run-count-grid", self.edit(currents_v_mps=[0.1], grid_size=2), want="refuse")
-        # accepted edits: the manifest alone cannot tell them from the original (dock-sweep refuses
-        # a resume of them by its command line)
+        # accepted edits: the manifest alone cannot tell them from the original (issue 18, item 12:
+        # dock-sweep refuses a resume of them by its command line; the tools note what the results
+        # cannot confirm: libdock_tools.sweep.unconfirmed_claims)
         for name, kw in {"guidance-pil": dict(guidance="pil"), "guidance-absent": dict(guidance=DROP),
                          "fixes-gated": dict(station_estimate="fixes-gated"),
                          "grid-size-absent": dict(grid_size=DROP), "synthetic": dict(synthetic=True),
@@ -186,7 +187,8 @@ class Agreement:
                          "start-at-the-bound": dict(start={"x_m": -2.5, "y_m": -5000.0, "heading_rad": 0.0})}.items():
             M(f"accept-{name}", self.edit(**kw), want="accept")
         # libdock's parameter table: dock-sweep alone refuses
-        for s in (["pgcc.nope=1"], ["pgcc.lookahead_m=1e+09"], ["touchdown.kp_rad_per_m=0.25", "pgcc.lookahead_m=4"]):
+        for s in (["pgcc.nope=1"], ["pgcc.lookahead_m=4.00000001"], ["pgcc.lookahead_m=0.100000001"],
+                  ["pgcc.lookahead_m=1e+09"], ["touchdown.kp_rad_per_m=0.25", "pgcc.lookahead_m=4"]):
             M(f"table-{s}", self.edit(law_settings=s), table_only=True)
 
     # -- results logs -------------------------------------------------------------------------

@@ -1,16 +1,18 @@
 """The tools read the formats from their one definitions (formats/): the package's copy is the
-file, the schema's and the table's names are the tools' own lists (the same cases against
-dock-sweep's reader: tests/corruption/format_agreement.py)."""
+file, the schema's and the table's names are the tools' own lists, and the manifest edits of
+issue 18, item 12 read as dock-sweep reads them (the same cases against dock-sweep's reader:
+tests/corruption/format_agreement.py)."""
 
 import json
 import math
 import os
+import shutil
 
 import pytest
 
 from libdock_tools import constants, formats, logio
 from libdock_tools._lcm import dock
-from libdock_tools.sweep import manifest_problem
+from libdock_tools.sweep import SweepError, load_manifest, load_sweep, manifest_problem
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CONTRACT = os.path.join(ROOT, "tests", "data", "contract")
@@ -67,6 +69,47 @@ def test_ecmascript_end_of_string():
 def test_integers_are_written_without_a_fraction():
     assert manifest_problem({**good(), "trials": 2.0}).startswith('"trials" is not an integer')
     assert manifest_problem({**good(), "result_schema_version": 2.0}).startswith('"result_schema_version" is not 2')
+
+
+# --- issue 18, item 12: one reading of a manifest for the tools and dock-sweep ---------------------
+def sweep_dir(tmp_path, **edit):
+    d = tmp_path / "s"
+    d.mkdir()
+    shutil.copy(os.path.join(CONTRACT, "clean.events"), d / "results.lcmlog")
+    m = good()
+    m.update(edit)
+    (d / "manifest.json").write_text(json.dumps(m, indent=2))
+    return str(d)
+
+
+def test_a_law_setting_spelt_otherwise_is_refused_as_dock_sweep_refuses_it(tmp_path):
+    # it was: dock-sweep resumed ("4.0" read as 4), the tools refused the whole log at its first event
+    with pytest.raises(SweepError, match=r'manifest.json: "law_settings" is not a list of distinct'):
+        load_manifest(sweep_dir(tmp_path, law_settings=["pgcc.lookahead_m=4.0"]))
+
+
+def test_a_setting_of_a_method_outside_the_request_is_refused(tmp_path):
+    # it was: dock-sweep refused the request, the tools scored it
+    with pytest.raises(SweepError, match=r'"law_settings" holds a setting of fuzzy, a method not in "methods"'):
+        load_manifest(sweep_dir(tmp_path, law_settings=["fuzzy.max_rate_rad_s=0.2"]))
+
+
+def test_what_the_results_cannot_confirm_is_said(tmp_path):
+    # it was: scored without comment (dock-sweep refuses a resume of them by its command line)
+    notes = load_sweep(sweep_dir(tmp_path, guidance="pil", station_estimate="fixes-gated")).warnings
+    assert any('"guidance": "pil" is the manifest\'s word' in n for n in notes), notes
+    assert any('"station_estimate": "fixes-gated" is the manifest\'s word: no Level 2 or 3 run' in n
+               for n in notes), notes
+
+
+def test_the_defaults_give_no_note(tmp_path):
+    assert load_sweep(sweep_dir(tmp_path)).warnings == []
+
+
+def test_a_misspelt_key_is_refused(tmp_path):
+    # "guidnce": "pil" was ignored (the sweep read as host)
+    with pytest.raises(SweepError, match=r'unknown key "guidnce"'):
+        load_manifest(sweep_dir(tmp_path, guidnce="pil"))
 
 
 def test_messages_write_numbers_as_dock_sweep_does():

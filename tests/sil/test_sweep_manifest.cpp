@@ -336,6 +336,53 @@ START_TEST(test_schema_is_the_programs) {
 }
 END_TEST
 
+// Issue 18, item 12: dock-sweep and the tools read a manifest the same way, from the schema (the
+// same cases against the tools' reader: tests/python/test_formats.py, tests/corruption/
+// format_agreement.py).
+START_TEST(test_manifest_edits_read_as_the_tools_read_them) {
+    SweepRequest r = small_request();
+    r.law_settings = {sil::parse_law_setting("pgcc.lookahead_m=4")};
+    const std::string json = sil::manifest_json(r);
+    ck_assert(json.find("\"pgcc.lookahead_m=4\"") != std::string::npos);
+    const auto refusal = [](const std::string& text) {
+        try {
+            sil::parse_manifest(text);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const auto edited = [&](const std::string& from, const std::string& to) {
+        std::string m = json;
+        ck_assert_msg(m.find(from) != std::string::npos, "%s", from.c_str());
+        return m.replace(m.find(from), from.size(), to);
+    };
+    // "4.0" resumed here (read as 4) while the tools refused the whole log: now the schema refuses it
+    ck_assert_text(refusal(edited("\"pgcc.lookahead_m=4\"", "\"pgcc.lookahead_m=4.0\"")),
+                   "manifest: \"law_settings\" is not a list of distinct \"method.param=value\" texts, each value as "
+                   "dock-sweep writes it (the shortest number that reads back as the same float, or a choice name)");
+    // a spelling the pattern admits but law_settings_text would not write: libdock's table refuses it
+    const std::string long_spelling = refusal(edited("\"pgcc.lookahead_m=4\"", "\"pgcc.lookahead_m=4.00000001\""));
+    ck_assert_msg(long_spelling.find("not in the canonical form ('pgcc.lookahead_m=4')") != std::string::npos, "%s",
+                  long_spelling.c_str());
+    // a setting of a method outside the request: refused by the schema's rule, as by the tools
+    ck_assert_text(refusal(edited("\"pgcc.lookahead_m=4\"", "\"fuzzy.max_rate_rad_s=0.2\"")),
+                   "manifest: \"law_settings\" holds a setting of fuzzy, a method not in \"methods\"");
+    // a misspelt key was ignored (the sweep read as host): now refused by name
+    ck_assert_text(refusal(edited("\"guidance\": \"host\"", "\"guidnce\": \"pil\"")),
+                   "manifest: unknown key \"guidnce\"");
+    // in a directory: the edited manifest is refused with nothing changed, where it resumed before
+    TmpDir tmp;
+    const std::string dir = tmp.sub("s");
+    sil::run_sweep(r, quiet_options(dir), fake_run);
+    const std::string log = read_file(dir + "/results.lcmlog");
+    write_file(dir + "/manifest.json", edited("\"pgcc.lookahead_m=4\"", "\"pgcc.lookahead_m=4.0\""));
+    const std::string msg = mismatch(r, quiet_options(dir));
+    ck_assert_msg(msg.find("\"law_settings\" is not a list") != std::string::npos, "%s", msg.c_str());
+    ck_assert(read_file(dir + "/results.lcmlog") == log);
+}
+END_TEST
+
 int main() {
     return run_suite("sweep_manifest", {
                                            {"manifest_roundtrip", test_manifest_roundtrip},
@@ -343,5 +390,7 @@ int main() {
                                            {"manifest_mismatch_error", test_manifest_mismatch_error},
                                            {"law_settings", test_law_settings},
                                            {"schema_is_the_programs", test_schema_is_the_programs},
+                                           {"manifest_edits_read_as_the_tools_read_them",
+                                            test_manifest_edits_read_as_the_tools_read_them},
                                        });
 }

@@ -195,7 +195,27 @@ def load_sweep(path) -> Sweep:
             notes.append(str(w.message))
         else:
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    notes += unconfirmed_claims(manifest, results, os.path.join(sweep_dir, "manifest.json"))
     return Sweep(sweep_dir, manifest, results, notes)
+
+
+def unconfirmed_claims(manifest, results, mpath):
+    """Notes on what a manifest says that its results cannot confirm, away from the defaults: where
+    the laws ran (run_result_t does not record it) and the station estimate of a sweep without a
+    Level 2 or 3 run (Level 1 runs use the truth). dock-sweep compares both with its command line;
+    the tools have only the results, so they say so instead of scoring in silence."""
+    notes = []
+    if not manifest:
+        return notes
+    guidance = manifest.get("guidance", "host")
+    if guidance != "host":
+        notes.append(f'{mpath}: "guidance": "{guidance}" is the manifest\'s word: the results do not record '
+                     f"where the laws ran")
+    estimate = manifest.get("station_estimate", "fixes")
+    if estimate != "fixes" and len(results) and not (results["level"] != 1).any():
+        notes.append(f'{mpath}: "station_estimate": "{estimate}" is the manifest\'s word: no Level 2 or 3 run '
+                     f"confirms it (Level 1 runs use the truth)")
+    return notes
 
 
 # --- the manifest's description of the study --------------------------------------------------
