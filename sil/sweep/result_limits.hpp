@@ -40,7 +40,7 @@ const ResultLimits& result_limits();
 /// mouth crossed; every double finite; a section not crossed has all its fields 0; value rows
 /// (trial, current index, contact steps, currents, start, u_dock, time limit, sim time, mass, wall
 /// time); station estimate one of the table's names, "truth" at Level 1 only. Returns "" when it
-/// passes, else the first failed rule ("outcome code 7 is not 0..5").
+/// passes, else the first failed rule ("outcome code 7 is not 0..6").
 std::string check_result_fields(const dock::run_result_t& r);
 
 /// The checks against a sweep's request: the identity is a run of the work list (*position set),

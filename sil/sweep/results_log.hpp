@@ -32,7 +32,7 @@ constexpr std::size_t kHeaderBytes = 28;          ///< sync, event number, times
 struct DamagedRange {
     std::int64_t offset = 0;  ///< first byte
     std::int64_t bytes = 0;   ///< length (to the next sync word, or to the end of the file)
-    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 7 is not 0..5", ...
+    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 7 is not 0..6", ...
 };
 
 /// What reading a results log found.
