@@ -32,7 +32,7 @@ constexpr std::size_t kHeaderBytes = 28;          ///< sync, event number, times
 struct DamagedRange {
     std::int64_t offset = 0;  ///< first byte
     std::int64_t bytes = 0;   ///< length (to the next sync word, or to the end of the file)
-    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 7 is not 0..6", ...
+    std::string reason;       ///< "torn event (100 of 301 bytes)", "outcome code 99 is not 0..7", ...
 };
 
 /// What reading a results log found.
@@ -83,6 +83,9 @@ class ResultsWriter {
     /// Buffers one event; throws std::runtime_error on failure.
     void write(const dock::run_result_t& r);
     /// Writes the buffered events and fsyncs: after this, a kill leaves at most a torn next event.
+    /// When a write fails (EFBIG, ENOSPC, EIO) the bytes of this batch already written are cut off
+    /// again (ftruncate to the size before it: bytes this writer wrote), so the log ends at its last
+    /// whole event; then std::runtime_error.
     void sync();
     std::int64_t events() const { return next_; }
 
@@ -90,6 +93,7 @@ class ResultsWriter {
     int fd_ = -1;
     std::string path_;
     std::int64_t next_ = 0;
+    std::int64_t pending_events_ = 0;
     std::vector<unsigned char> pending_;
 };
 

@@ -100,6 +100,8 @@ int json_nesting_depth(const std::string& t) {
     return deepest;
 }
 
+const char* software_version() { return SIL_SWEEP_VERSION; }
+
 std::string manifest_json(const SweepRequest& r) {
     std::vector<std::string> names;
     for (int m : r.method_ids)
@@ -124,6 +126,7 @@ std::string manifest_json(const SweepRequest& r) {
     j["law_settings"] = settings_list(r);
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
+    if (r.guidance == "pil") j["pil_firmware_sha256"] = r.pil_firmware_sha256;  // host manifests: no key
     j["run_count"] = r.run_count();
     j["results_log"] = "results.lcmlog";
     j["results_channel"] = kResultsChannel;
@@ -221,6 +224,9 @@ SweepRequest parse_manifest(const std::string& text) {
     } catch (const std::invalid_argument& e) {
         fail(std::string("\"law_settings\": ") + e.what());
     }
+    // the firmware's identity (the schema: 64 hex digits, a "pil" sweep only; a PIL manifest from
+    // before it records none, so no request matches it)
+    if (doc.contains("pil_firmware_sha256")) r.pil_firmware_sha256 = doc.at("pil_firmware_sha256").get<std::string>();
     try {
         validate_request(r);
     } catch (const std::invalid_argument& e) {
@@ -280,6 +286,11 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         d.push_back("station estimate: manifest " + a.station_estimate + ", request " + b.station_estimate);
     }
     if (a.guidance != b.guidance) d.push_back("guidance: manifest " + a.guidance + ", request " + b.guidance);
+    if (a.guidance == b.guidance && a.pil_firmware_sha256 != b.pil_firmware_sha256) {
+        const auto id = [](const std::string& h) { return h.empty() ? std::string("(none recorded)") : h; };
+        d.push_back("PIL firmware (SHA-256): manifest " + id(a.pil_firmware_sha256) + ", request " +
+                    id(b.pil_firmware_sha256));
+    }
     return d;
 }
 

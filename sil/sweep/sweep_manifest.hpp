@@ -18,6 +18,9 @@ namespace sil {
 constexpr int kManifestVersion = 2;      ///< this layout
 constexpr int kResultSchemaVersion = 2;  ///< run_result_t schema of the results log
 
+/// The software's version (the project's, from CMake), as the manifest's "software_version".
+const char* software_version();
+
 /// manifest.json text of a request (deterministic: no clock, so equal requests give equal text).
 std::string manifest_json(const SweepRequest& request);
 

@@ -157,6 +157,8 @@ class Agreement:
                              ["fuzzy.max_rate_rad_s=0.2"], ["pgcc.lookahead_m=4", "sliding-path.sigma=0.25"]],
             "station_estimate": ["gps", "truth", 1, None, "Fixes"],
             "guidance": ["gpu", True, "", None],
+            "pil_firmware_sha256": ["a" * 63, "a" * 65, "A" * 64, "g" * 64, "a" * 64 + "\n", " " + "a" * 64, 7, None,
+                                    ["a" * 64]],
             "run_count": [17, 15, 0, -1, 16.0, "16", 2000001, None],
             "results_log": ["other.lcmlog", 1], "results_channel": ["RUN_RESULTS"],
             "event_timestamp": ["a time"],
@@ -175,10 +177,13 @@ class Agreement:
         M("axis-too-close", self.edit(currents_u_mps=[-0.1, -0.1 + 1e-10]), want="refuse")
         M("grid-size", self.edit(grid_size=5), want="refuse")
         M("run-count-grid", self.edit(currents_v_mps=[0.1], grid_size=2), want="refuse")
+        M("firmware-hash-host-absent", self.edit(pil_firmware_sha256="a" * 64), want="refuse")
+        M("firmware-hash-host", self.edit(guidance="host", pil_firmware_sha256="a" * 64), want="refuse")
         # accepted edits: the manifest alone cannot tell them from the original (issue 18, item 12:
         # dock-sweep refuses a resume of them by its command line; the tools note what the results
         # cannot confirm: libdock_tools.sweep.unconfirmed_claims)
         for name, kw in {"guidance-pil": dict(guidance="pil"), "guidance-absent": dict(guidance=DROP),
+                         "guidance-pil-firmware-hash": dict(guidance="pil", pil_firmware_sha256="0123456789abcdef" * 4),
                          "fixes-gated": dict(station_estimate="fixes-gated"),
                          "grid-size-absent": dict(grid_size=DROP), "synthetic": dict(synthetic=True),
                          "setting": dict(law_settings=["pgcc.lookahead_m=4"]),

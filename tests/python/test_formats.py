@@ -33,7 +33,8 @@ def test_the_schemas_lists_are_the_tools_lists():
     s = formats.manifest_schema()
     assert s["properties"]["methods"]["items"]["enum"] == [constants.METHOD_NAMES[i] for i in sorted(constants.METHOD_NAMES)]
     assert s["properties"]["method_ids"]["items"]["maximum"] == len(constants.METHOD_NAMES)
-    assert [r["description"].split(" of ")[1].split(",")[0] for r in s["allOf"]] == list(constants.METHOD_IDS)
+    settings_rules = [r for r in s["allOf"] if r["description"].startswith('"law_settings"')]
+    assert [r["description"].split(" of ")[1].split(",")[0] for r in settings_rules] == list(constants.METHOD_IDS)
     assert set(s["required"]) <= set(s["properties"])
     # every property has the description the readers' messages are made of
     assert all("description" in p for p in s["properties"].values())

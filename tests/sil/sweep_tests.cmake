@@ -9,6 +9,11 @@ foreach(_suite test_sweep_request test_sweep_manifest test_results_log test_swee
   target_compile_definitions(${_suite} PRIVATE LIBDOCK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   set_tests_properties(sil.${_suite} PROPERTIES TIMEOUT 300)
 endforeach()
+# test_sweep_rules: the write rule at every output path, the lock, write errors, link faults, the
+# logs of finished runs, empty values (the fake run function).
+sil_add_check_test(test_sweep_rules "${CMAKE_CURRENT_LIST_DIR}/test_sweep_rules.cpp")
+target_link_libraries(test_sweep_rules PRIVATE sil_cli)
+target_include_directories(test_sweep_rules PRIVATE "${CMAKE_CURRENT_LIST_DIR}" "${PROJECT_SOURCE_DIR}/sil/apps")
 
 # The kill/resume script: SIGKILL a sweep half-way, tear its last event, resume, and compare the
 # result set with an uninterrupted sweep. Against the fake program (always) and the real

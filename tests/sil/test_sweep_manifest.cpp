@@ -328,11 +328,18 @@ START_TEST(test_schema_is_the_programs) {
         sil::check_run_spec(spec);
     }
     ck_assert_int_eq(p["station_estimate"]["enum"].size(), 3);
-    // every key this program writes is a property of the schema, and the written text conforms
-    const nlohmann::json written = nlohmann::json::parse(sil::manifest_json(small_request()));
-    for (const auto& [key, value] : written.items())
-        ck_assert_msg(p.contains(key), "manifest_json writes \"%s\", which the schema lacks", key.c_str());
-    ck_assert_text(sil::manifest_schema_problem(sil::manifest_json(small_request())), "");
+    // every key this program writes is a property of the schema, and the written text conforms:
+    // a host sweep's manifest and a PIL sweep's (with the firmware's SHA-256)
+    SweepRequest pil = small_request();
+    pil.guidance = "pil";
+    pil.pil_firmware_sha256 = "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
+    for (const SweepRequest& r : {small_request(), pil}) {
+        const nlohmann::json written = nlohmann::json::parse(sil::manifest_json(r));
+        for (const auto& [key, value] : written.items())
+            ck_assert_msg(p.contains(key), "manifest_json writes \"%s\", which the schema lacks", key.c_str());
+        ck_assert_text(sil::manifest_schema_problem(sil::manifest_json(r)), "");
+    }
+    ck_assert(nlohmann::json::parse(sil::manifest_json(pil)).contains("pil_firmware_sha256"));
 }
 END_TEST
 

@@ -20,7 +20,7 @@ Groups (one ctest each):
   tcpq     LCM's TCP hub from lcm.jar: a live run as fast as it goes received in full, and a split
            run equal to the in-process run
   pil      dock-vehicle --pil: the split run with the law on the Cortex-M4F firmware equals the
-           in-process PIL run; a firmware that never answers ends both as guidance_fault at t = 0
+           in-process PIL run; a firmware that never answers ends both as link_fault at t = 0
   java     the Java classes of lcmtypes/ (dock_lcmtypes.jar) decode a run's log: every event,
            encoded back to its bytes, the same counts and RUN_RESULT as Python's reader (no traffic)
 """
@@ -420,13 +420,13 @@ def group_pil(env):
     pb, wall = run(base + ["--vehicle", "external", "--lcm-url", UDPM], timeout=120, expect=0)
     code, vout, verr = finish(veh, 60, "dock-vehicle")
     sa, sb = summary_without_wall(pa.stdout), summary_without_wall(pb.stdout)
-    if sa != sb or "outcome=guidance_fault " not in sa or "sim_time=0.00 s" not in sa:
+    if sa != sb or "outcome=link_fault " not in sa or "sim_time=0.00 s" not in sa:
         fail("mute firmware: split %r, in one process %r" % (sb, sa))
-    expect_lines(pb.stderr, r"dock-sim: guidance fault at t = 0\.00 s: the vehicle's law failed: PIL: no reply to HELLO",
+    expect_lines(pb.stderr, r"dock-sim: link fault at t = 0\.00 s: the vehicle's PIL link failed: PIL: no reply to HELLO",
                  "mute firmware (plant)")
-    if code != 0 or "outcome=guidance_fault" not in vout or "guidance_fault: " not in vout:
+    if code != 0 or "outcome=link_fault" not in vout or "link_fault: " not in vout:
         fail("mute firmware: dock-vehicle exit %d: %s %s" % (code, vout, verr))
-    print("  a mute firmware: guidance_fault at t = 0 in both, the split run in %.2f s: %s"
+    print("  a mute firmware: link_fault at t = 0 in both, the split run in %.2f s: %s"
           % (wall, pb.stderr.strip()))
 
 
