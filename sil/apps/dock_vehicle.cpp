@@ -116,7 +116,8 @@ int main(int argc, char** argv) {
                     static_cast<double>(r.last_utime) * 1e-6, r.outcome_name.c_str(),
                     static_cast<long long>(r.messages_sent), static_cast<long long>(r.messages_received));
         if (!r.guidance_fault.empty()) {
-            std::printf("%s: %s\n", r.guidance_fault_is_link ? "link_fault" : "guidance_fault", r.guidance_fault.c_str());
+            std::printf("%s: %s\n", r.guidance_fault_is_link ? "link_fault" : "guidance_fault",
+                        r.guidance_fault.c_str());
         }
         if (config.pil.report) print_pil(*config.pil.report);
         return 0;

@@ -29,7 +29,7 @@ enum class Outcome : int8_t {
 constexpr int kOutcomeCount = 8;
 
 /// Names in code order: run_result_t::outcome_name of each code.
-constexpr const char* kOutcomeNames[kOutcomeCount] = {"docked", "missed",         "timeout",      "stuck",
+constexpr const char* kOutcomeNames[kOutcomeCount] = {"docked",   "missed",         "timeout",      "stuck",
                                                       "diverged", "guidance_fault", "vehicle_lost", "link_fault"};
 
 /// "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "vehicle_lost",

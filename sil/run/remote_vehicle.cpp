@@ -119,7 +119,8 @@ void RemoteVehicle::tick(std::int64_t utime, bool guidance_tick) {
             if (r.tick != tick_) continue;  // a late duplicate of an earlier answer
             if (r.kind == dock::vehicle_state_t::KIND_FAULT || r.kind == dock::vehicle_state_t::KIND_LINK_FAULT) {
                 const bool link = r.kind == dock::vehicle_state_t::KIND_LINK_FAULT;
-                const std::string why = (link ? "the vehicle's PIL link failed: " : "the vehicle's law failed: ") + r.text;
+                const std::string why =
+                    (link ? "the vehicle's PIL link failed: " : "the vehicle's law failed: ") + r.text;
                 replies_.clear();
                 ++tick_;
                 throw GuidanceFault(why, link);

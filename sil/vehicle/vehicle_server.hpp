@@ -38,12 +38,12 @@ enum class VehicleServerEnd {
 
 struct VehicleServerResult {
     VehicleServerEnd end = VehicleServerEnd::Failed;
-    std::string text;             ///< one line: what happened (the cause for every end but Finished)
-    int outcome = -1;             ///< Finished: the run's outcome code
-    std::string outcome_name;     ///< Finished: its name
-    std::int64_t ticks = 0;       ///< control ticks served
-    std::int64_t last_utime = 0;  ///< simulated time of the last tick served [us]
-    std::string guidance_fault;   ///< the law's failure (PIL), when a tick answered FAULT or LINK_FAULT
+    std::string text;                     ///< one line: what happened (the cause for every end but Finished)
+    int outcome = -1;                     ///< Finished: the run's outcome code
+    std::string outcome_name;             ///< Finished: its name
+    std::int64_t ticks = 0;               ///< control ticks served
+    std::int64_t last_utime = 0;          ///< simulated time of the last tick served [us]
+    std::string guidance_fault;           ///< the law's failure (PIL), when a tick answered FAULT or LINK_FAULT
     bool guidance_fault_is_link = false;  ///< the tick answered LINK_FAULT: the PIL link or emulator failed
     // the run's identity, from SIM_START
     int level = 0;
