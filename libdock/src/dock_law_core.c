@@ -68,3 +68,9 @@ typedef char dock_check_count[(DOCK_METHOD_COUNT == ((int)DOCK_LAW_POSITION_END_
     }
 
 DOCK_LAWS(DOCK_LAW_COMMON_FUNCTIONS_)
+
+#if DOCK_PARAM_NAMES
+const char *const dock_law_derivative_source_names[2] = {"error_difference", "measured_rate"};
+#else
+const char *const dock_law_derivative_source_names[2] = {NULL, NULL};
+#endif

@@ -150,13 +150,13 @@ static inline uint8_t dock_text_equal(const char *a, const char *b)
 /** The core of a law state, or NULL for a NULL state (never dereferences a NULL state). */
 #define DOCK_LAW_CORE_OF(state) (((state) != NULL) ? &(state)->core : NULL)
 
-/** The PID of the cross-track laws from their params (the same five fields in each). */
+/** The PID of the cross-track laws from their params (the same six fields in each). */
 #define DOCK_LAW_PID_OF(p)                                                                                             \
     dock_law_pid_params((p)->kp_rad_per_m, (p)->ki_rad_per_m_s, (p)->kd_rad_s_per_m, (p)->integral_limit_rad,          \
-                        (p)->heading_limit_rad)
+                        (p)->heading_limit_rad, (p)->derivative_filter_tau_s)
 
 static inline dock_pid_params_t dock_law_pid_params(float kp, float ki, float kd, float integral_limit,
-                                                    float output_limit)
+                                                    float output_limit, float d_filter_tau_s)
 {
     dock_pid_params_t pid;
     pid.kp = kp;
@@ -164,7 +164,41 @@ static inline dock_pid_params_t dock_law_pid_params(float kp, float ki, float kd
     pid.kd = kd;
     pid.integral_limit = integral_limit;
     pid.output_limit = output_limit;
+    pid.d_filter_tau_s = d_filter_tau_s;
     return pid;
+}
+
+/** The names of dock_pid_derivative_source_t for the laws' derivative_source row (dock_law_core.c). */
+extern const char *const dock_law_derivative_source_names[2];
+
+/**
+ * The two rows every law with the cross-track PID lists after its own (cross-track, touchdown,
+ * sideslip; docs/parameters.md): where the D term's derivative comes from, and its filter.
+ *   derivative_source: error_difference (default: the survey's "PID control law, acting over e",
+ *   the backward difference of e over the guidance step) or measured_rate (de/dt = v_y over
+ *   ground, dock_input_t.vel_y_mps: our option);
+ *   derivative_filter_tau_s: first-order filter of the derivative [s], 0 (default) = none.
+ */
+#define DOCK_PARAM_PID_DERIVATIVE_ROWS(REAL, CHOICE)                                                                   \
+    CHOICE(derivative_source, dock_law_derivative_source_names, 2, DOCK_PID_D_ERROR_DIFFERENCE)                        \
+    REAL(derivative_filter_tau_s, "s", 0.0f, DOCK_PID_MAX_D_FILTER_TAU_S, 0.0f)
+
+/**
+ * One step of a cross-track law's PID on the error e, its derivative from the law's
+ * derivative_source: the backward difference of e (dock_pid_step) or the measured rate
+ * e_rate (dock_pid_step_rate).
+ */
+static inline dock_status_t dock_law_pid_step(dock_pid_state_t *state, const dock_pid_params_t *pid,
+                                              int32_t derivative_source, float e, float e_rate, float dt_s, float *u,
+                                              uint32_t *flags)
+{
+    dock_status_t status;
+    if (derivative_source == (int32_t)DOCK_PID_D_MEASURED_RATE) {
+        status = dock_pid_step_rate(state, pid, e, e_rate, dt_s, u, flags);
+    } else {
+        status = dock_pid_step(state, pid, e, dt_s, u, flags);
+    }
+    return status;
 }
 
 /**

@@ -22,10 +22,12 @@ dock_status_t dock_pid_validate(const dock_pid_params_t *params)
     if (params == NULL) {
         status = DOCK_E_NULL;
     } else if (!isfinite(params->kp) || !isfinite(params->ki) || !isfinite(params->kd) ||
-               !isfinite(params->integral_limit) || !isfinite(params->output_limit)) {
+               !isfinite(params->integral_limit) || !isfinite(params->output_limit) ||
+               !isfinite(params->d_filter_tau_s)) {
         status = DOCK_E_PARAM_NONFINITE;
     } else if ((params->kp < 0.0f) || (params->ki < 0.0f) || (params->kd < 0.0f) || (params->integral_limit < 0.0f) ||
-               (params->output_limit <= 0.0f)) {
+               (params->output_limit <= 0.0f) || (params->d_filter_tau_s < 0.0f) ||
+               (params->d_filter_tau_s > DOCK_PID_MAX_D_FILTER_TAU_S)) {
         status = DOCK_E_PARAM_RANGE;
     } else {
         status = DOCK_OK;
@@ -40,7 +42,19 @@ dock_status_t dock_pid_reset(dock_pid_state_t *state)
         status = DOCK_E_NULL;
     } else {
         state->integral = 0.0f;
+        (void)dock_pid_restart_derivative(state);
+    }
+    return status;
+}
+
+dock_status_t dock_pid_restart_derivative(dock_pid_state_t *state)
+{
+    dock_status_t status = DOCK_OK;
+    if (state == NULL) {
+        status = DOCK_E_NULL;
+    } else {
         state->prev_error = 0.0f;
+        state->d_rate = 0.0f;
         state->has_prev = 0u;
     }
     return status;
@@ -70,14 +84,30 @@ static dock_status_t pid_check(const dock_pid_state_t *state, const dock_pid_par
     return status;
 }
 
-/* The rest of a step once the inputs are checked: P, I with anti-windup, the given D term, the
- * saturation, the state update (I, the error as the previous error) and the flags. */
-static void pid_update(dock_pid_state_t *state, const dock_pid_params_t *params, float error, float d_term, float dt_s,
+/* The derivative D of this step from the raw rate r (clamped to +-DOCK_PID_TERM_LIMIT, so that an
+ * overflowing difference stays finite): D = a D_prev + (1 - a) r with a = tau / (tau + dt); a = 0
+ * for tau = 0, so D = r exactly. */
+static float pid_filtered_rate(const dock_pid_state_t *state, const dock_pid_params_t *params, float raw_rate,
+                               float dt_s)
+{
+    const float r = pid_clamp(raw_rate, DOCK_PID_TERM_LIMIT);
+    float d = r;
+    if (params->d_filter_tau_s > 0.0f) {
+        const float a = params->d_filter_tau_s / (params->d_filter_tau_s + dt_s);
+        d = (a * state->d_rate) + ((1.0f - a) * r);
+    }
+    return d;
+}
+
+/* The rest of a step once the inputs are checked: P, I with anti-windup, the D term kd * D, the
+ * saturation, the state update (I, D, the error as the previous error) and the flags. */
+static void pid_update(dock_pid_state_t *state, const dock_pid_params_t *params, float error, float d_rate, float dt_s,
                        float *output, uint32_t *flags)
 {
     uint32_t f = 0u;
     const float lim = params->output_limit;
     const float p_term = pid_clamp(params->kp * error, DOCK_PID_TERM_LIMIT);
+    const float d_term = pid_clamp(params->kd * d_rate, DOCK_PID_TERM_LIMIT);
     float i_new = state->integral + (error * dt_s);
     float i_term;
     float u;
@@ -110,6 +140,7 @@ static void pid_update(dock_pid_state_t *state, const dock_pid_params_t *params,
         f |= DOCK_FLAG_OUTPUT_SATURATED;
     }
     state->integral = i_new;
+    state->d_rate = d_rate;
     state->prev_error = error;
     state->has_prev = 1u;
     *output = u;
@@ -123,11 +154,9 @@ dock_status_t dock_pid_step(dock_pid_state_t *state, const dock_pid_params_t *pa
 {
     const dock_status_t status = pid_check(state, params, error, 0.0f, dt_s, output);
     if (status == DOCK_OK) {
-        float d_term = 0.0f;
-        if ((state->has_prev != 0u) && (params->kd > 0.0f)) {
-            d_term = pid_clamp(params->kd * ((error - state->prev_error) / dt_s), DOCK_PID_TERM_LIMIT);
-        }
-        pid_update(state, params, error, d_term, dt_s, output, flags);
+        /* r = (e - e_prev) / dt, 0 without a previous error */
+        const float raw = (state->has_prev != 0u) ? ((error - state->prev_error) / dt_s) : 0.0f;
+        pid_update(state, params, error, pid_filtered_rate(state, params, raw, dt_s), dt_s, output, flags);
     }
     return status;
 }
@@ -137,9 +166,8 @@ dock_status_t dock_pid_step_rate(dock_pid_state_t *state, const dock_pid_params_
 {
     const dock_status_t status = pid_check(state, params, error, error_rate, dt_s, output);
     if (status == DOCK_OK) {
-        /* D = kd * de/dt as measured: the error history plays no part. */
-        const float d_term = pid_clamp(params->kd * error_rate, DOCK_PID_TERM_LIMIT);
-        pid_update(state, params, error, d_term, dt_s, output, flags);
+        /* r = de/dt as measured: the error history plays no part. */
+        pid_update(state, params, error, pid_filtered_rate(state, params, error_rate, dt_s), dt_s, output, flags);
     }
     return status;
 }

@@ -39,7 +39,8 @@ static const char *const k_ss_blends[] = {"printed", "endpoints"};   /* dock_sid
     CHOICE(offset_mode, k_ss_offset_modes, 2, DOCK_SIDESLIP_OFFSET_FIXED)                                              \
     REAL(offset_m, "m", 0.0f, DOCK_MAX_ABS_POSITION_M, 3.0f)                                                           \
     REAL(offset_min_current_mps, "m/s", 0.0f, DOCK_MAX_ABS_SPEED_MPS, 0.05f)                                           \
-    CHOICE(final_blend, k_ss_blends, 2, DOCK_SIDESLIP_BLEND_PRINTED)
+    CHOICE(final_blend, k_ss_blends, 2, DOCK_SIDESLIP_BLEND_PRINTED)                                                   \
+    DOCK_PARAM_PID_DERIVATIVE_ROWS(REAL, CHOICE)
 
 #define DOCK_PARAM_STRUCT dock_sideslip_params_t
 DOCK_PARAM_LAW_TABLE(sideslip, SS_ROWS);
@@ -180,8 +181,8 @@ static void ss_settle(dock_sideslip_state_t *s, const dock_sideslip_params_t *p,
     }
 }
 
-/* Cross-track phase: beta = -PID(e = y_B), D from v_y over ground (path along the x axis, no
- * position differencing). At change point 1 it holds beta_1, plans y_off on the side the current
+/* Cross-track phase: beta = -PID(e = y_B), D per derivative_source (the backward difference of e,
+ * or v_y over ground: path along the x axis). At change point 1 it holds beta_1, plans y_off on the side the current
  * comes from with the final manoeuvre's transit speed u_t = max(u_dock + kappa u_c, 0.1 u_dock)
  * and returns SLIDE_OUT, or PARALLEL when y_off is already reached; else CROSS_TRACK. This step's
  * output is the PID's either way. */
@@ -191,7 +192,8 @@ static int32_t ss_cross_track(dock_sideslip_state_t *s, const dock_sideslip_para
     const dock_pid_params_t pid = DOCK_LAW_PID_OF(p);
     float u_pid = 0.0f;
     int32_t mode = (int32_t)DOCK_MODE_SS_CROSS_TRACK;
-    w->status = dock_pid_step_rate(&s->pid, &pid, in->y_m, in->vel_y_mps, p->dt_s, &u_pid, &w->flags);
+    w->status =
+        dock_law_pid_step(&s->pid, &pid, p->derivative_source, in->y_m, in->vel_y_mps, p->dt_s, &u_pid, &w->flags);
     w->heading_ref_rad = -u_pid;
     if (w->status == DOCK_OK) {
         ss_settle(s, p, in, w->heading_ref_rad);
@@ -203,8 +205,15 @@ static int32_t ss_cross_track(dock_sideslip_state_t *s, const dock_sideslip_para
             }
             s->beta_hold_rad = w->heading_ref_rad;
             s->offset_y_m = ss_plan_offset(p, in->current_y_mps, u_transit);
-            mode = (ss_offset_reached(in->y_m, s->offset_y_m) != 0u) ? (int32_t)DOCK_MODE_SS_PARALLEL
-                                                                     : (int32_t)DOCK_MODE_SS_SLIDE_OUT;
+            if (ss_offset_reached(in->y_m, s->offset_y_m) != 0u) {
+                mode = (int32_t)DOCK_MODE_SS_PARALLEL;
+                if (fabsf(s->offset_y_m) > 0.0f) {
+                    /* the error's reference moves to y_off: no derivative of the jump */
+                    (void)dock_pid_restart_derivative(&s->pid);
+                }
+            } else {
+                mode = (int32_t)DOCK_MODE_SS_SLIDE_OUT;
+            }
             s->settle_timer_s = 0.0f; /* from here on: time spent sliding out */
         }
     }
@@ -214,8 +223,8 @@ static int32_t ss_cross_track(dock_sideslip_state_t *s, const dock_sideslip_para
 /* Slide-out phase: heading held at beta_1, surge slide_surge_gain * u_dock. Change point 2 (y_B
  * reaches y_off), or an abort (drifting the wrong way by more than settle_cross_track_m, or
  * longer than slide_max_time_s), returns PARALLEL, whose output this step then takes. The PID is
- * not stepped: its integral (the crab angle) is kept for the parallel phase, and its D term there
- * reads v_y, so nothing has to be primed. */
+ * not stepped: its integral (the crab angle) is kept for the parallel phase, and its derivative
+ * is restarted there. */
 static int32_t ss_slide_out(dock_sideslip_state_t *s, const dock_sideslip_params_t *p, const dock_input_t *in,
                             dock_law_work_t *w)
 {
@@ -226,6 +235,10 @@ static int32_t ss_slide_out(dock_sideslip_state_t *s, const dock_sideslip_params
     if ((ss_offset_reached(y, s->offset_y_m) != 0u) || (wrong_way > p->settle_cross_track_m) ||
         (s->settle_timer_s > p->slide_max_time_s)) {
         mode = (int32_t)DOCK_MODE_SS_PARALLEL;
+        /* The error's reference moves to y_off, and the PID's previous error is as old as the
+         * slide-out: the parallel phase's derivative starts afresh (D = 0 on its first step with
+         * error_difference), the integral (the crab angle) is kept. */
+        (void)dock_pid_restart_derivative(&s->pid);
     } else {
         w->heading_ref_rad = s->beta_hold_rad;
         w->surge_ref_mps = p->slide_surge_gain * in->dock_speed_mps;
@@ -233,13 +246,15 @@ static int32_t ss_slide_out(dock_sideslip_state_t *s, const dock_sideslip_params
     return mode;
 }
 
-/* Parallel phase: beta = -PID(e = y_B - y_off) on the path parallel to the x axis (D from v_y). */
+/* Parallel phase: beta = -PID(e = y_B - y_off) on the path parallel to the x axis (D per
+ * derivative_source; de/dt = v_y here too). */
 static int32_t ss_parallel(dock_sideslip_state_t *s, const dock_sideslip_params_t *p, const dock_input_t *in,
                            dock_law_work_t *w)
 {
     const dock_pid_params_t pid = DOCK_LAW_PID_OF(p);
     float u_pid = 0.0f;
-    w->status = dock_pid_step_rate(&s->pid, &pid, in->y_m - s->offset_y_m, in->vel_y_mps, p->dt_s, &u_pid, &w->flags);
+    w->status = dock_law_pid_step(&s->pid, &pid, p->derivative_source, in->y_m - s->offset_y_m, in->vel_y_mps, p->dt_s,
+                                  &u_pid, &w->flags);
     w->heading_ref_rad = -u_pid;
     return (int32_t)DOCK_MODE_SS_PARALLEL;
 }

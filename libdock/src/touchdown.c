@@ -21,7 +21,8 @@
          DOCK_TOUCHDOWN_DEFAULT_HEADING_LIMIT_RAD)                                                                     \
     REAL(yaw_rate_max_radps, "rad/s", DOCK_TOUCHDOWN_MIN_YAW_RATE_MAX_RADPS, DOCK_MAX_ABS_YAW_RATE_RADPS,              \
          DOCK_TOUCHDOWN_DEFAULT_YAW_RATE_MAX_RADPS)                                                                    \
-    REAL(margin_k, "1", 1.0f, DOCK_TOUCHDOWN_MAX_MARGIN_K, DOCK_TOUCHDOWN_DEFAULT_MARGIN_K)
+    REAL(margin_k, "1", 1.0f, DOCK_TOUCHDOWN_MAX_MARGIN_K, DOCK_TOUCHDOWN_DEFAULT_MARGIN_K)                            \
+    DOCK_PARAM_PID_DERIVATIVE_ROWS(REAL, CHOICE)
 
 #define DOCK_PARAM_STRUCT dock_touchdown_params_t
 DOCK_PARAM_LAW_TABLE(touchdown, TD_ROWS);
@@ -37,8 +38,8 @@ static uint8_t td_state_ok(const dock_touchdown_state_t *state)
 {
     return ((dock_law_core_ok(DOCK_LAW_CORE_OF(state), DOCK_TOUCHDOWN_INIT_MARKER, (int32_t)DOCK_MODE_TD_CROSS_TRACK,
                               (int32_t)DOCK_MODE_TD_FINAL_ALIGN) != 0u) &&
-            isfinite(state->pid.integral) && isfinite(state->pid.prev_error) && isfinite(state->beta_rad) &&
-            isfinite(state->d_f_m) && (state->d_f_m >= 0.0f))
+            isfinite(state->pid.integral) && isfinite(state->pid.prev_error) && isfinite(state->pid.d_rate) &&
+            isfinite(state->beta_rad) && isfinite(state->d_f_m) && (state->d_f_m >= 0.0f))
                ? 1u
                : 0u;
 }
@@ -55,7 +56,7 @@ static float td_final_heading(float beta_rad, float d_f_m, float d_m)
     return psi;
 }
 
-/* Cross-track phase: beta = wrap(-PID(y_B)) with D from v_y, and the switch distance
+/* Cross-track phase: beta = wrap(-PID(y_B)) (D per derivative_source), and the switch distance
  * d_f = k |beta pi u_dock / (2 r_max)| (eqs. 11-12). Next mode: FINAL_ALIGN on the first step with
  * d = -x_B <= d_f (eq. 9; beta and d_f then frozen, this step already aligns), else CROSS_TRACK. */
 static int32_t td_cross_track(dock_touchdown_state_t *s, const dock_touchdown_params_t *params,
@@ -65,9 +66,11 @@ static int32_t td_cross_track(dock_touchdown_state_t *s, const dock_touchdown_pa
     const float d = -input->x_m;
     float u = 0.0f;
     int32_t mode = (int32_t)DOCK_MODE_TD_CROSS_TRACK;
-    /* e = y_B, de/dt = v_y over ground (path along the x axis). Cannot fail: |y_B|, |v_y| and
-     * dt_s are within the PID's ranges (checked by the step). */
-    w->status = dock_pid_step_rate(&s->pid, &pid, input->y_m, input->vel_y_mps, params->dt_s, &u, &w->flags);
+    /* e = y_B; D on its backward difference (error_difference) or on de/dt = v_y over ground
+     * (measured_rate; path along the x axis). Cannot fail: |y_B|, |v_y| and dt_s are within the
+     * PID's ranges (checked by the step). */
+    w->status = dock_law_pid_step(&s->pid, &pid, params->derivative_source, input->y_m, input->vel_y_mps, params->dt_s,
+                                  &u, &w->flags);
     (void)dock_angle_wrap(-u, &s->beta_rad); /* cross-track sign: e > 0 -> beta < 0 */
     s->d_f_m = params->margin_k *
                fabsf((s->beta_rad * DOCK_PI_F * input->dock_speed_mps) / (2.0f * params->yaw_rate_max_radps));

@@ -98,7 +98,7 @@ static dock_status_t pid_step_r(dock_pid_state_t *s, const dock_pid_params_t *p,
 START_TEST(pid)
 {
     static const pid_step_fn steps[2] = {pid_step_d, pid_step_r};
-    const dock_pid_params_t p = {0.5f, 0.1f, 0.2f, 1.0f, 2.0f};
+    const dock_pid_params_t p = {0.5f, 0.1f, 0.2f, 1.0f, 2.0f, 0.0f};
     dock_pid_params_t bad = p;
     int k;
     ck_assert_int_eq(dock_pid_validate(NULL), DOCK_E_NULL);

@@ -27,7 +27,16 @@ static dock_cross_track_params_t xt_params(float kp, float ki, float kd, float i
     p.kd_rad_s_per_m = kd;
     p.integral_limit_rad = ilim;
     p.heading_limit_rad = hlim;
+    p.derivative_source = DOCK_PID_D_ERROR_DIFFERENCE;
+    p.derivative_filter_tau_s = 0.0f;
     return p;
+}
+
+/* The defaults with the measured-rate option (derivative_source = measured_rate). */
+static void set_measured_rate(void)
+{
+    set_defaults();
+    g_params.derivative_source = DOCK_PID_D_MEASURED_RATE;
 }
 
 /* ---- params ---------------------------------------------------------------------------------- */
@@ -43,6 +52,8 @@ START_TEST(defaults)
     ck_assert_float_eq(p.kd_rad_s_per_m, 0.2f);
     ck_assert_float_eq(p.integral_limit_rad, 1.0f);
     ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_int_eq(p.derivative_source, DOCK_PID_D_ERROR_DIFFERENCE); /* the printed PID */
+    ck_assert_float_eq(p.derivative_filter_tau_s, 0.0f);
     ck_assert_int_eq(dock_cross_track_validate(&p), DOCK_OK);
 }
 END_TEST
@@ -62,6 +73,9 @@ START_TEST(corrupt_pid_refused)
     s.pid.prev_error = INFINITY;
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_E_STATE);
     ck_assert_uint_eq(out.flags, DOCK_FLAG_INPUT_INVALID);
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    s.pid.d_rate = NAN; /* corrupt (filtered) derivative */
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_E_STATE);
 }
 END_TEST
 
@@ -69,21 +83,50 @@ END_TEST
 
 START_TEST(three_steps_by_hand)
 {
-    /* D = kd * v_y (measured), never a difference of y. core_input(psi = 0, no current) gives
-     * v_y = 0 unless set.
-     * Step 1, y = 1, v_y = 0: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 = 0.0004; D = 0
-     *   u = 0.1804 -> psi_d = -0.1804 (e > 0 turns back: psi_d < 0).
-     * Step 2, y = 1.5 (a jump of the estimate), v_y = 0: P = 0.27; I = 0.1 + 0.15 = 0.25 ->
-     *   0.001; D = 0.2*0 = 0: u = 0.271 -> psi_d = -0.271. (The differencing PID added
-     *   0.2*(1.5 - 1)/0.1 = 1.0 rad here and saturated at -60 deg.)
-     * Step 3, y = 1.5, v_y = 5 m/s: P = 0.27; D = 0.2*5 = 1.0; I would be 0.4 (0.0016):
-     *   u = 1.2716 > 60 deg with e > 0: conditional integration keeps I = 0.25,
-     *   u = 0.27 + 0.001 + 1.0 = 1.271 -> clamped to 1.0471976 -> psi_d = -1.0471976.
-     * Step 4, y = 1.5, v_y = 0: P = 0.27, D = 0, I = 0.25 + 0.15 = 0.4 -> 0.0016: u = 0.2716. */
+    /* The default, derivative_source = error_difference: D = (y_k - y_{k-1}) / dt, 0 on the first
+     * step; the measured v_y plays no part.
+     * Step 1, y = 1: P = 0.18; I = 0.1 -> 0.004*0.1 = 0.0004; D = 0: u = 0.1804 -> psi_d = -0.1804.
+     * Step 2, y = 1.5 (a jump of the estimate): P = 0.27; D = 0.2 * (1.5 - 1) / 0.1 = 1.0; with
+     *   I = 0.25 (0.001) u = 1.271 > 60 deg and e > 0: conditional integration keeps I = 0.1,
+     *   u = 0.27 + 0.0004 + 1.0 = 1.2704 -> clamped: psi_d = -1.0471976, both flags.
+     * Step 3, y = 1.5: D = 0; I = 0.1 + 0.15 = 0.25 -> 0.001: u = 0.271 -> psi_d = -0.271.
+     * Step 4, y = 1.5, v_y = 5 m/s (not read): D = 0, I = 0.4 -> 0.0016: u = 0.2716. */
     dock_cross_track_state_t s;
     dock_output_t out;
     dock_input_t in = core_input(-200.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
     set_defaults();
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.1804f, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_MODE_CHANGED);
+    in.y_m = 1.5f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
+    ck_assert_float_eq_tol(s.pid.integral, 0.1f, 1e-7f);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.271f, 1e-6f);
+    ck_assert_uint_eq(out.flags, 0u);
+    in.vel_y_mps = 5.0f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.2716f, 1e-6f);
+}
+END_TEST
+
+START_TEST(three_steps_measured_rate)
+{
+    /* derivative_source = measured_rate: D = kd * v_y (measured), never a difference of y. core_input(psi = 0, no
+     * current) gives v_y = 0 unless set. Step 1, y = 1, v_y = 0: P = 0.18*1 = 0.18; I = 1*0.1 = 0.1 -> 0.004*0.1 =
+     * 0.0004; D = 0 u = 0.1804 -> psi_d = -0.1804 (e > 0 turns back: psi_d < 0). Step 2, y = 1.5 (a jump of the
+     * estimate), v_y = 0: P = 0.27; I = 0.1 + 0.15 = 0.25 -> 0.001; D = 0.2*0 = 0: u = 0.271 -> psi_d = -0.271. (The
+     * differencing PID added 0.2*(1.5 - 1)/0.1 = 1.0 rad here and saturated at -60 deg.) Step 3, y = 1.5, v_y = 5 m/s:
+     * P = 0.27; D = 0.2*5 = 1.0; I would be 0.4 (0.0016): u = 1.2716 > 60 deg with e > 0: conditional integration keeps
+     * I = 0.25, u = 0.27 + 0.001 + 1.0 = 1.271 -> clamped to 1.0471976 -> psi_d = -1.0471976. Step 4, y = 1.5, v_y = 0:
+     * P = 0.27, D = 0, I = 0.25 + 0.15 = 0.4 -> 0.0016: u = 0.2716. */
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-200.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    set_measured_rate();
     ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.1804f, 1e-6f);
@@ -106,7 +149,58 @@ START_TEST(three_steps_by_hand)
 }
 END_TEST
 
-/* A USBL-corrected estimate jumps in y while the measured v_y stays: psi_d moves by
+/* The default form differences the estimate: a USBL-corrected jump of y enters as kd dy / dt.
+ * Step 1, y = 0.3 (v_y = 0.1, not read): P = 0.054, I = 0.03 -> 0.00012, D = 0: u = 0.05412.
+ * Step 2, y = 1.1 (dy = 0.8): P = 0.198, D = 0.2*0.8/0.1 = 1.6: u > 60 deg with e > 0, I kept at
+ *   0.03: psi_d = -1.0471976 (saturated by the jump alone).
+ * Step 3, y = 1.1: D = 0, I = 0.03 + 0.11 = 0.14 -> 0.00056: u = 0.19856 -> psi_d = -0.19856. */
+START_TEST(position_jump_differenced)
+{
+    dock_cross_track_state_t s;
+    dock_output_t out;
+    dock_input_t in = core_input(-150.0f, 0.3f, 0.0f, 0.0f, 0.0f, 1.0f);
+    set_defaults();
+    in.vel_y_mps = 0.1f;
+    ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.05412f, 1e-6f);
+    in.y_m = 1.1f;
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -SIXTY_DEG_F, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED | DOCK_FLAG_INTEGRATOR_LIMITED);
+    ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.19856f, 1e-6f);
+}
+END_TEST
+
+/* The derivative filter, P and I off (kp = ki = 0, kd = 0.1, limit 1.5 rad): tau = 0.1 s,
+ * dt = 0.1 s, a = tau / (tau + dt) = 0.5, D_k = 0.5 D_{k-1} + 0.5 r_k.
+ * y = 0, 1, 1, 1: r = 0 (first step), 10, 0, 0; D = 0, 5, 2.5, 1.25; psi_d = -0.1 D = 0, -0.5,
+ * -0.25, -0.125. The same with tau = 0: -0, -1.0, 0, 0 (the raw difference). */
+START_TEST(derivative_filter)
+{
+    static const float ys[4] = {0.0f, 1.0f, 1.0f, 1.0f};
+    static const float filtered[4] = {0.0f, -0.5f, -0.25f, -0.125f};
+    static const float raw[4] = {0.0f, -1.0f, 0.0f, 0.0f};
+    dock_cross_track_params_t p = xt_params(0.0f, 0.0f, 0.1f, 0.0f, 1.5f);
+    int pass;
+    for (pass = 0; pass < 2; ++pass) {
+        dock_cross_track_state_t s;
+        dock_output_t out;
+        dock_input_t in = core_input(-150.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+        int k;
+        p.derivative_filter_tau_s = (pass == 0) ? 0.1f : 0.0f;
+        ck_assert_int_eq(dock_cross_track_init(&s, &p), DOCK_OK);
+        for (k = 0; k < 4; ++k) {
+            in.y_m = ys[k];
+            ck_assert_int_eq(dock_cross_track_step(&s, &p, &in, &out), DOCK_OK);
+            ck_assert_float_eq_tol(out.heading_ref_rad, (pass == 0) ? filtered[k] : raw[k], 1e-6f);
+        }
+    }
+}
+END_TEST
+
+/* measured_rate: a USBL-corrected estimate jumps in y while the measured v_y stays: psi_d moves by
  * -(kp dy + ki (y + dy) dt) only. Defaults kp = 0.18, ki = 0.004, kd = 0.2, dt = 0.1.
  * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.2*0.1 = 0.02:
  *   u = 0.07412 -> psi_d = -0.07412.
@@ -121,7 +215,7 @@ START_TEST(position_jump_no_derivative_spike)
     dock_output_t out;
     dock_input_t in = core_input(-150.0f, 0.3f, 0.0f, 0.0f, 0.0f, 1.0f);
     float before;
-    set_defaults();
+    set_measured_rate();
     in.vel_y_mps = 0.1f;
     ck_assert_int_eq(dock_cross_track_init(&s, &g_params), DOCK_OK);
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
@@ -156,10 +250,10 @@ END_TEST
 
 START_TEST(no_windup_while_saturated)
 {
-    /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5
-     * (v_y = 0 throughout, so D = 0):
-     * step A: P = 0.09, I = 0.05 -> 0.0002: u = 0.0902 -> psi_d = -0.0902.
-     * step B: P = 0.09, I = 0.1 -> 0.0004: u = 0.0904 -> psi_d = -0.0904.
+    /* 100 steps at y = 100 m saturate (P = 18 rad): the integral must stay 0. Then y = 0.5:
+     * step A: the drop differences into D = 0.2 * (0.5 - 100) / 0.1 = -199: u = 0.09 + 0.0002 - 199
+     *   saturates the other way (psi_d = +60 deg, against e: I = 0.05 is integrated).
+     * step B: P = 0.09, D = 0, I = 0.1 -> 0.0004: u = 0.0904 -> psi_d = -0.0904.
      * (A wound-up integrator, 100 * 10 = 1000 m s -> 4 rad, clamped to 1 rad, would give -60 deg.) */
     dock_cross_track_state_t s;
     dock_output_t out;
@@ -175,8 +269,8 @@ START_TEST(no_windup_while_saturated)
     ck_assert_float_eq(s.pid.integral, 0.0f);
     in.y_m = 0.5f;
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
-    ck_assert_float_eq_tol(out.heading_ref_rad, -0.0902f, 1e-6f);
-    ck_assert_uint_eq(out.flags, 0u);
+    ck_assert_float_eq_tol(out.heading_ref_rad, SIXTY_DEG_F, 1e-6f);
+    ck_assert_uint_eq(out.flags, DOCK_FLAG_OUTPUT_SATURATED);
     ck_assert_float_eq_tol(s.pid.integral, 0.05f, 1e-6f);
     ck_assert_int_eq(dock_cross_track_step(&s, &g_params, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.0904f, 1e-6f);
@@ -261,7 +355,10 @@ static Suite *cross_track_suite(void)
 
     tc = tcase_create("heading_eq_8");
     tcase_add_test(tc, three_steps_by_hand);
+    tcase_add_test(tc, three_steps_measured_rate);
+    tcase_add_test(tc, position_jump_differenced);
     tcase_add_test(tc, position_jump_no_derivative_spike);
+    tcase_add_test(tc, derivative_filter);
     tcase_add_test(tc, sign_convention);
     suite_add_tcase(s, tc);
 

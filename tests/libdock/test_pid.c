@@ -1,5 +1,6 @@
 /* Check suite of dock_pid (PID with clamped / conditional integrator and output saturation; D term
- * from the error difference, dock_pid_step, or from a measured rate, dock_pid_step_rate). */
+ * from the error difference, dock_pid_step, or from a measured rate, dock_pid_step_rate; the
+ * first-order filter of the derivative; restarting the derivative). */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -72,6 +73,7 @@ static dock_pid_params_t pid_params(float kp, float ki, float kd, float ilim, fl
     p.kd = kd;
     p.integral_limit = ilim;
     p.output_limit = olim;
+    p.d_filter_tau_s = 0.0f;
     return p;
 }
 
@@ -84,19 +86,24 @@ typedef struct {
 } validate_case_t;
 
 static const validate_case_t VALIDATE_CASES[] = {
-    {"valid", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f}, DOCK_OK},
-    {"all gains and integral limit zero", {0.0f, 0.0f, 0.0f, 0.0f, 1.0f}, DOCK_OK},
-    {"kp NaN", {NAN, 0.1f, 0.5f, 0.3f, 1.0f}, DOCK_E_PARAM_NONFINITE},
-    {"ki Inf", {1.0f, INFINITY, 0.5f, 0.3f, 1.0f}, DOCK_E_PARAM_NONFINITE},
-    {"kd NaN", {1.0f, 0.1f, NAN, 0.3f, 1.0f}, DOCK_E_PARAM_NONFINITE},
-    {"integral limit -Inf", {1.0f, 0.1f, 0.5f, -INFINITY, 1.0f}, DOCK_E_PARAM_NONFINITE},
-    {"output limit NaN", {1.0f, 0.1f, 0.5f, 0.3f, NAN}, DOCK_E_PARAM_NONFINITE},
-    {"kp negative", {-1.0f, 0.1f, 0.5f, 0.3f, 1.0f}, DOCK_E_PARAM_RANGE},
-    {"ki negative", {1.0f, -0.1f, 0.5f, 0.3f, 1.0f}, DOCK_E_PARAM_RANGE},
-    {"kd negative", {1.0f, 0.1f, -0.5f, 0.3f, 1.0f}, DOCK_E_PARAM_RANGE},
-    {"integral limit negative", {1.0f, 0.1f, 0.5f, -0.3f, 1.0f}, DOCK_E_PARAM_RANGE},
-    {"output limit zero", {1.0f, 0.1f, 0.5f, 0.3f, 0.0f}, DOCK_E_PARAM_RANGE},
-    {"output limit negative", {1.0f, 0.1f, 0.5f, 0.3f, -1.0f}, DOCK_E_PARAM_RANGE},
+    {"valid", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, 0.0f}, DOCK_OK},
+    {"all gains and integral limit zero", {0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}, DOCK_OK},
+    {"kp NaN", {NAN, 0.1f, 0.5f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_NONFINITE},
+    {"ki Inf", {1.0f, INFINITY, 0.5f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_NONFINITE},
+    {"kd NaN", {1.0f, 0.1f, NAN, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_NONFINITE},
+    {"integral limit -Inf", {1.0f, 0.1f, 0.5f, -INFINITY, 1.0f, 0.0f}, DOCK_E_PARAM_NONFINITE},
+    {"output limit NaN", {1.0f, 0.1f, 0.5f, 0.3f, NAN, 0.0f}, DOCK_E_PARAM_NONFINITE},
+    {"kp negative", {-1.0f, 0.1f, 0.5f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"ki negative", {1.0f, -0.1f, 0.5f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"kd negative", {1.0f, 0.1f, -0.5f, 0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"integral limit negative", {1.0f, 0.1f, 0.5f, -0.3f, 1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"output limit zero", {1.0f, 0.1f, 0.5f, 0.3f, 0.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"output limit negative", {1.0f, 0.1f, 0.5f, 0.3f, -1.0f, 0.0f}, DOCK_E_PARAM_RANGE},
+    {"derivative filter 1e4 s (the largest)", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, 1.0e4f}, DOCK_OK},
+    {"derivative filter NaN", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, NAN}, DOCK_E_PARAM_NONFINITE},
+    {"derivative filter +Inf", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, INFINITY}, DOCK_E_PARAM_NONFINITE},
+    {"derivative filter negative", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, -0.1f}, DOCK_E_PARAM_RANGE},
+    {"derivative filter above 1e4 s", {1.0f, 0.1f, 0.5f, 0.3f, 1.0f, 1.1e4f}, DOCK_E_PARAM_RANGE},
 };
 
 START_TEST(validate_table)
@@ -119,10 +126,12 @@ START_TEST(reset_zeroes)
     dock_pid_state_t s;
     s.integral = 5.0f;
     s.prev_error = -2.0f;
+    s.d_rate = 3.0f;
     s.has_prev = 1u;
     ck_assert_int_eq(dock_pid_reset(&s), DOCK_OK);
     ck_assert_float_eq(s.integral, 0.0f);
     ck_assert_float_eq(s.prev_error, 0.0f);
+    ck_assert_float_eq(s.d_rate, 0.0f);
     ck_assert_uint_eq(s.has_prev, 0u);
     ck_assert_int_eq(dock_pid_reset(NULL), DOCK_E_NULL);
 }
@@ -160,14 +169,14 @@ static const pid_script_t SCRIPTS[] = {
     /* kp = 2: u = 2 * 0.3 = 0.6, then 2 * -1.25 = -2.5; ki = 0: I held at 0. */
     {"proportional",
      RUN_BOTH,
-     {2.0f, 0.0f, 0.0f, 0.0f, 10.0f},
+     {2.0f, 0.0f, 0.0f, 0.0f, 10.0f, 0.0f},
      2,
      {{0.3f, 0.0f, 0.1f, SAME(0.6f), 1e-6f, 0u, NAN, 0.0f},
       {-1.25f, 0.0f, 0.1f, SAME(-2.5f), 1e-6f, FLAGS_UNCHECKED, 0.0f, 0.0f}}},
     /* ki = 0.5, e = 1, dt = 0.1: I = 0.1, 0.2, 0.3 -> u = 0.05, 0.10, 0.15 */
     {"integral",
      RUN_BOTH,
-     {0.0f, 0.5f, 0.0f, 10.0f, 10.0f},
+     {0.0f, 0.5f, 0.0f, 10.0f, 10.0f, 0.0f},
      3,
      {{1.0f, 0.0f, 0.1f, SAME(0.05f), 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f},
       {1.0f, 0.0f, 0.1f, SAME(0.10f), 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f},
@@ -177,7 +186,7 @@ static const pid_script_t SCRIPTS[] = {
      * rates 0.8, -2, 0: u = 0.8, -2, 0. */
     {"derivative",
      RUN_BOTH,
-     {0.0f, 0.0f, 1.0f, 0.0f, 10.0f},
+     {0.0f, 0.0f, 1.0f, 0.0f, 10.0f, 0.0f},
      3,
      {{1.0f, 0.8f, 0.1f, {0.0f, 0.8f}, 0.0f, FLAGS_UNCHECKED, NAN, 0.0f},
       {1.5f, -2.0f, 0.1f, {5.0f, -2.0f}, 1e-5f, FLAGS_UNCHECKED, NAN, 0.0f},
@@ -192,15 +201,26 @@ static const pid_script_t SCRIPTS[] = {
      * No step saturates: flags 0. */
     {"P + I + D",
      RUN_BOTH,
-     {1.0f, 0.2f, 0.5f, 5.0f, 10.0f},
+     {1.0f, 0.2f, 0.5f, 5.0f, 10.0f, 0.0f},
      2,
      {{2.0f, -1.0f, 0.5f, {2.2f, 1.7f}, 1e-6f, 0u, 1.0f, 1e-6f},
       {1.0f, 3.0f, 0.5f, {0.3f, 2.8f}, 1e-6f, 0u, 1.5f, 1e-6f}}},
+    /* The first-order filter of the derivative, kd = 1 only, tau = 0.3, dt = 0.1:
+     * a = 0.3 / (0.3 + 0.1) = 0.75, D_k = 0.75 D_{k-1} + 0.25 r_k, D_0 = 0.
+     * dock_pid_step, errors 0, 0.4, 0.4: r = 0 (first step), 4, 0: D = 0, 1.0, 0.75.
+     * dock_pid_step_rate, rates 2, 2, 0: D = 0.5, 0.375 + 0.5 = 0.875, 0.65625. u = kd D. */
+    {"derivative filter",
+     RUN_BOTH,
+     {0.0f, 0.0f, 1.0f, 0.0f, 10.0f, 0.3f},
+     3,
+     {{0.0f, 2.0f, 0.1f, {0.0f, 0.5f}, 1e-6f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {0.4f, 2.0f, 0.1f, {1.0f, 0.875f}, 1e-5f, FLAGS_UNCHECKED, NAN, 0.0f},
+      {0.4f, 0.0f, 0.1f, {0.75f, 0.65625f}, 1e-5f, FLAGS_UNCHECKED, NAN, 0.0f}}},
     /* kp = 10, |u| <= 0.5: 10 * 1 -> 0.5, 10 * -1 -> -0.5 (saturated); 10 * 0.05 = 0.5: at the
      * limit, not saturated. */
     {"output saturation",
      RUN_BOTH,
-     {10.0f, 0.0f, 0.0f, 0.0f, 0.5f},
+     {10.0f, 0.0f, 0.0f, 0.0f, 0.5f, 0.0f},
      3,
      {{1.0f, 0.0f, 0.1f, SAME(0.5f), 0.0f, DOCK_FLAG_OUTPUT_SATURATED, NAN, 0.0f},
       {-1.0f, 0.0f, 0.1f, SAME(-0.5f), 0.0f, DOCK_FLAG_OUTPUT_SATURATED, NAN, 0.0f},
@@ -214,7 +234,7 @@ static const pid_script_t SCRIPTS[] = {
      * e = 0.5, rate = 0: I = 0.1: u = 0.5 + 0.1 = 0.6, no flag. */
     {"conditional integration on the measured rate",
      RUN_RATE,
-     {1.0f, 1.0f, 1.0f, 10.0f, 1.0f},
+     {1.0f, 1.0f, 1.0f, 10.0f, 1.0f, 0.0f},
      3,
      {{0.5f, 2.0f, 0.1f, {NAN, 1.0f}, 0.0f, DOCK_FLAG_INTEGRATOR_LIMITED | DOCK_FLAG_OUTPUT_SATURATED, 0.0f, 0.0f},
       {0.5f, -5.0f, 0.1f, {NAN, -1.0f}, 0.0f, DOCK_FLAG_OUTPUT_SATURATED, 0.05f, 1e-7f},
@@ -348,6 +368,33 @@ START_TEST(rate_matches_difference_step)
         ck_assert_float_eq_tol(a.integral, b.integral, 1e-7f);
         prev = errors[k];
     }
+}
+END_TEST
+
+/* ---- restarting the derivative -------------------------------------------------------------- */
+
+START_TEST(restart_derivative_keeps_integral)
+{
+    /* kp = 0, ki = 1, kd = 1, tau = 0.1 (a = 0.5), dt = 0.1. Errors 1, 2: I = 0.1, 0.3; D = 0, then
+     * r = 10 -> D = 5: u = 0.3 + 5 = 5.3. Restart: I stays 0.3, D and the previous error go. Error 7:
+     * r = 0 (no previous error), D = 0.5*0 + 0.5*0 = 0, I = 1.0: u = 1.0 (a difference from 2 would
+     * have given r = 50). Error 8: r = 10, D = 5, I = 1.8: u = 6.8. */
+    const dock_pid_params_t p = {0.0f, 1.0f, 1.0f, 100.0f, 100.0f, 0.1f};
+    dock_pid_state_t s;
+    float u = 0.0f;
+    (void)dock_pid_reset(&s);
+    ck_assert_int_eq(dock_pid_step(&s, &p, 1.0f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_int_eq(dock_pid_step(&s, &p, 2.0f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_float_eq_tol(u, 5.3f, 1e-5f);
+    ck_assert_int_eq(dock_pid_restart_derivative(&s), DOCK_OK);
+    ck_assert_float_eq_tol(s.integral, 0.3f, 1e-6f);
+    ck_assert_uint_eq(s.has_prev, 0u);
+    ck_assert_float_eq(s.d_rate, 0.0f);
+    ck_assert_int_eq(dock_pid_step(&s, &p, 7.0f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_float_eq_tol(u, 1.0f, 1e-5f);
+    ck_assert_int_eq(dock_pid_step(&s, &p, 8.0f, 0.1f, &u, NULL), DOCK_OK);
+    ck_assert_float_eq_tol(u, 6.8f, 1e-5f);
+    ck_assert_int_eq(dock_pid_restart_derivative(NULL), DOCK_E_NULL);
 }
 END_TEST
 
@@ -524,6 +571,7 @@ START_TEST(bad_input_table)
     ck_assert_uint_eq(f, 0u);
     ck_assert(s.integral == before.integral);
     ck_assert(s.prev_error == before.prev_error);
+    ck_assert(s.d_rate == before.d_rate);
     ck_assert_uint_eq(s.has_prev, before.has_prev);
 }
 END_TEST
@@ -568,6 +616,10 @@ static Suite *pid_suite(void)
     tcase_add_test(tc, rate_ignores_error_history);
     tcase_add_test(tc, rate_same_history_free_output);
     tcase_add_test(tc, rate_matches_difference_step);
+    suite_add_tcase(s, tc);
+
+    tc = tcase_create("restart");
+    tcase_add_test(tc, restart_derivative_keeps_integral);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("anti_windup");

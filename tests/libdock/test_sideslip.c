@@ -86,31 +86,39 @@ typedef struct {
     const char *what;
     float y;
     float vel_y;
-    float y_step; /* y ramps by this per step (heading-rate condition) */
-    int settles;  /* 1: change point 1 within 110 steps */
-    float jitter; /* y alternates by +-jitter from step to step (a noisy estimate) */
+    float y_step;              /* y ramps by this per step (heading-rate condition) */
+    int settles;               /* 1: change point 1 within 110 steps */
+    float jitter;              /* y alternates by +-jitter from step to step (a noisy estimate) */
+    int32_t derivative_source; /* dock_pid_derivative_source_t of the run */
 } settle_case_t;
 
 /* On the line with the crab steady: the timer runs from step 2 (step 1 has no previous beta) and
  * reaches 10 s after 100 increments of 0.1 s: the change at step 101 (one later with float
- * rounding; the D term is kd * v_y, constant here, so it never resets the timer). */
+ * rounding; the D term is constant here in both forms, so it never resets the timer). */
 static const settle_case_t SETTLE[] = {
-    {"on the line, steady", 0.0f, 0.0f, 0.0f, 1, 0.0f},
-    {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1, 0.0f},
-    {"|e| = 0.55 > 0.5", 0.55f, 0.0f, 0.0f, 0, 0.0f},
-    {"lateral speed 0.019 <= 0.02", 0.0f, 0.019f, 0.0f, 1, 0.0f},
-    {"lateral speed -0.021 > 0.02", 0.0f, -0.021f, 0.0f, 0, 0.0f},
+    {"on the line, steady", 0.0f, 0.0f, 0.0f, 1, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
+    {"|e| = 0.45 <= 0.5 (beta drifts by ki*e*dt/dt = 0.0018 rad/s < 0.005)", 0.45f, 0.0f, 0.0f, 1, 0.0f,
+     DOCK_PID_D_ERROR_DIFFERENCE},
+    {"|e| = 0.55 > 0.5", 0.55f, 0.0f, 0.0f, 0, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
+    {"lateral speed 0.019 <= 0.02", 0.0f, 0.019f, 0.0f, 1, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
+    {"lateral speed -0.021 > 0.02", 0.0f, -0.021f, 0.0f, 0, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
     /* y ramps 0.001 m/step: d beta/dt = kp*0.001/0.1 + ki*|y| <= 0.0018 + 0.0004 < 0.005 */
-    {"beta rate 0.0022 rad/s", -0.05f, 0.0f, 0.001f, 1, 0.0f},
+    {"beta rate 0.0022 rad/s", -0.05f, 0.0f, 0.001f, 1, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
     /* y ramps 0.004 m/step: d beta/dt >= kp*0.004/0.1 = 0.0072 > 0.005: beta leaves the
      * 0.05 rad band after about 0.05 / 0.0072 = 7 s, so no 10 s window completes */
-    {"beta rate 0.0072 rad/s", -0.2f, 0.0f, 0.004f, 0, 0.0f},
-    /* A noisy estimate: e alternates +-0.1 m, so beta = -(kp e + ki I) alternates by
+    {"beta rate 0.0072 rad/s", -0.2f, 0.0f, 0.004f, 0, 0.0f, DOCK_PID_D_ERROR_DIFFERENCE},
+    /* measured_rate: a noisy estimate: e alternates +-0.1 m, so beta = -(kp e + ki I) alternates by
      * kp * 0.2 = 0.18 * 0.2 = 0.036 rad each step (0.36 rad/s as a per-step rate) but stays inside
      * the band settle_rate * settle_time = 0.005 * 10 = 0.05 rad (I adds < 1e-4 rad): settles. */
-    {"estimate jitter +-0.10 m inside the 0.05 rad band", 0.0f, 0.0f, 0.0f, 1, 0.10f},
+    {"estimate jitter +-0.10 m inside the 0.05 rad band", 0.0f, 0.0f, 0.0f, 1, 0.10f, DOCK_PID_D_MEASURED_RATE},
     /* +-0.15 m: beta swings by 0.18 * 0.3 = 0.054 rad > 0.05: every window is cut short. */
-    {"estimate jitter +-0.15 m beyond the band", 0.0f, 0.0f, 0.0f, 0, 0.15f},
+    {"estimate jitter +-0.15 m beyond the band", 0.0f, 0.0f, 0.0f, 0, 0.15f, DOCK_PID_D_MEASURED_RATE},
+    /* error_difference (the default): e alternating +-j is also differenced, D = -+2j / dt, so beta
+     * swings by 2 (kp j + kd 2j / dt) = 2j (0.18 + 0.3*2/0.1) = 12.36 j: inside the 0.05 rad band for
+     * j = 0.004 (0.0494; I adds < 1e-5 rad), beyond it for j = 0.005 (0.0618) and j = 0.10 (1.24). */
+    {"differenced jitter +-0.004 m inside the band", 0.0f, 0.0f, 0.0f, 1, 0.004f, DOCK_PID_D_ERROR_DIFFERENCE},
+    {"differenced jitter +-0.005 m beyond the band", 0.0f, 0.0f, 0.0f, 0, 0.005f, DOCK_PID_D_ERROR_DIFFERENCE},
+    {"differenced jitter +-0.10 m beyond the band", 0.0f, 0.0f, 0.0f, 0, 0.10f, DOCK_PID_D_ERROR_DIFFERENCE},
 };
 
 START_TEST(change_point_1)
@@ -122,6 +130,7 @@ START_TEST(change_point_1)
     int k;
     int changed_at = -1;
     init_default(&s, &p);
+    p.derivative_source = c->derivative_source;
     for (k = 1; (k <= 110) && (changed_at < 0); ++k) {
         dock_input_t in = mk(-250.0f, c->y + c->y_step * (float)k + (((k % 2) != 0) ? c->jitter : -c->jitter));
         in.vel_y_mps = c->vel_y;
@@ -263,7 +272,69 @@ START_TEST(change_point_2)
 }
 END_TEST
 
-/* At change point 2 the PID continues with its integral (0 here: the cross-track steps were on the
+/* The default (error_difference): at change point 2 the PID continues with its integral (0 here)
+ * and its derivative restarted, so e jumping from y_B to y_B - y_off gives no kick. Sliding out,
+ * e = -4.81 - (-4.8) = -0.01: P = -0.0018, I = -0.001 -> -4e-6, D = 0 (restarted): psi_d = +0.001804.
+ * Then the estimate jumps by dy = +0.5 (e = 0.49): D = 0.3 * 0.5 / 0.1 = 1.5, P = 0.0882: above the
+ * 70 deg limit with e > 0 (I kept at -0.001): psi_d = -1.2217305. Then e = 0.49 again: D = 0,
+ * I = -0.001 + 0.049 = 0.048 -> 0.000192: u = 0.088392, psi_d = -0.088392. */
+START_TEST(parallel_restarts_derivative)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-240.0f, -4.81f);
+    dock_output_t out;
+    to_slide_out(&s, &p);
+    ck_assert_int_eq(p.derivative_source, DOCK_PID_D_ERROR_DIFFERENCE);
+    in.current_y_mps = 0.3f;
+    in.vel_y_mps = -0.1f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_int_eq(out.mode, DOCK_MODE_SS_PARALLEL);
+    ck_assert_float_eq_tol(out.heading_ref_rad, 0.001804f, 1e-6f);
+    in.y_m = -4.31f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -1.2217305f, 1e-6f);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, DOCK_FLAG_OUTPUT_SATURATED);
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.088392f, 1e-6f);
+}
+END_TEST
+
+/* Change point 1 latches one sample of the PID output: settle_time_s = 0.25 s and
+ * settle_rate_radps = 0.12 (band 0.12 * 0.25 = 0.03 rad), ki = 0, kd = 0.3, error_difference,
+ * v_c = 0.2 (fixed offset y_off = -3), v_y = 0.
+ * Step 1, y = 0.1: beta = -0.018 (first step: never counts). Steps 2, 3, y = 0.1: beta = -0.018,
+ * the window opens (timer 0.1, then 0.2). Step 4, y = 0.105 (a 5 mm error): P = 0.0189,
+ * D = 0.3 * 0.005 / 0.1 = 0.015: beta = -0.0339, within the band (0.0159 < 0.03): timer 0.3 >= 0.25:
+ * change point 1 latches beta_1 = -0.0339, 88 % more than the -0.018 the true offset gives.
+ * Step 5, y = 0.1: the slide-out holds -0.0339. */
+START_TEST(change_point_1_latches_a_noisy_sample)
+{
+    static const float ys[5] = {0.1f, 0.1f, 0.1f, 0.105f, 0.1f};
+    static const float psi[5] = {-0.018f, -0.018f, -0.018f, -0.0339f, -0.0339f};
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_output_t out;
+    int k;
+    ck_assert_int_eq(dock_sideslip_default_params(&p), DOCK_OK);
+    p.ki_rad_per_m_s = 0.0f;
+    p.settle_time_s = 0.25f;
+    p.settle_rate_radps = 0.12f;
+    ck_assert_int_eq(dock_sideslip_init(&s, &p), DOCK_OK);
+    for (k = 0; k < 5; ++k) {
+        dock_input_t in = mk(-250.0f, ys[k]);
+        in.current_y_mps = 0.2f;
+        ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert_msg(fabsf(out.heading_ref_rad - psi[k]) < 1e-6f, "step %d: psi_d %.7f, expected %.7f", k + 1,
+                      (double)out.heading_ref_rad, (double)psi[k]);
+        ck_assert_int_eq(out.mode, (k < 3) ? DOCK_MODE_SS_CROSS_TRACK : DOCK_MODE_SS_SLIDE_OUT);
+    }
+    ck_assert_float_eq_tol(s.beta_hold_rad, -0.0339f, 1e-6f);
+    ck_assert_float_eq(s.offset_y_m, -3.0f);
+}
+END_TEST
+
+/* measured_rate: at change point 2 the PID continues with its integral (0 here: the cross-track steps were on the
  * line) and its D term reads the measured v_y: no kick from e jumping from y_B to y_B - y_off.
  * Sliding out at v_y = -0.1 m/s: e = -4.81 - (-4.8) = -0.01: P = 0.18*(-0.01) = -0.0018;
  * I = -0.01*0.1 = -0.001, ki*I = -4e-6; D = 0.3*(-0.1) = -0.03; u = -0.031804; psi_d = +0.031804.
@@ -277,6 +348,7 @@ START_TEST(parallel_after_change_point_2)
     dock_input_t in = mk(-240.0f, -4.81f);
     dock_output_t out;
     to_slide_out(&s, &p);
+    p.derivative_source = DOCK_PID_D_MEASURED_RATE;
     ck_assert_float_eq(s.pid.integral, 0.0f);
     in.current_y_mps = 0.3f;
     in.vel_y_mps = -0.1f;
@@ -325,7 +397,27 @@ START_TEST(slide_out_keeps_integral)
 }
 END_TEST
 
-/* Cross-track phase: a jump of the y estimate with v_y unchanged moves psi_d by
+/* Cross-track phase, error_difference (the default): the jump is differenced. Step 1, y = 0.3:
+ * P = 0.054, I = 0.03 -> 0.00012, D = 0: psi_d = -0.05412. Step 2, y = 1.1: D = 0.3 * 0.8 / 0.1 =
+ * 2.4: saturated at the 70 deg limit, psi_d = -1.2217305. */
+START_TEST(cross_track_position_jump_differenced)
+{
+    dock_sideslip_params_t p;
+    dock_sideslip_state_t s;
+    dock_input_t in = mk(-200.0f, 0.3f);
+    dock_output_t out;
+    init_default(&s, &p);
+    in.vel_y_mps = 0.1f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -0.05412f, 1e-6f);
+    in.y_m = 1.1f;
+    ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
+    ck_assert_float_eq_tol(out.heading_ref_rad, -1.2217305f, 1e-6f);
+    ck_assert_uint_eq(out.flags & DOCK_FLAG_OUTPUT_SATURATED, DOCK_FLAG_OUTPUT_SATURATED);
+}
+END_TEST
+
+/* Cross-track phase, measured_rate: a jump of the y estimate with v_y unchanged moves psi_d by
  * -(kp dy + ki (y + dy) dt) only (kp = 0.18, ki = 0.004, kd = 0.3, dt = 0.1).
  * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.3*0.1 = 0.03:
  *   u = 0.08412 -> psi_d = -0.08412.
@@ -339,6 +431,7 @@ START_TEST(cross_track_position_jump)
     dock_input_t in = mk(-200.0f, 0.3f);
     dock_output_t out;
     init_default(&s, &p);
+    p.derivative_source = DOCK_PID_D_MEASURED_RATE;
     in.vel_y_mps = 0.1f;
     ck_assert_int_eq(dock_sideslip_step(&s, &p, &in, &out), DOCK_OK);
     ck_assert_float_eq_tol(out.heading_ref_rad, -0.08412f, 1e-6f);
@@ -591,6 +684,8 @@ static Suite *sideslip_suite(void)
     tc = tcase_create("cross_track");
     tcase_add_test(tc, cross_track_values);
     tcase_add_test(tc, cross_track_position_jump);
+    tcase_add_test(tc, cross_track_position_jump_differenced);
+    tcase_add_test(tc, change_point_1_latches_a_noisy_sample);
     tcase_add_loop_test(tc, change_point_1, 0, (int)(sizeof(SETTLE) / sizeof(SETTLE[0])));
     tcase_add_loop_test(tc, offset_plan, 0, (int)(sizeof(OFFSETS) / sizeof(OFFSETS[0])));
     tcase_add_loop_test(tc, offset_fixed, 0, (int)(sizeof(FIXED_OFFSETS) / sizeof(FIXED_OFFSETS[0])));
@@ -599,6 +694,7 @@ static Suite *sideslip_suite(void)
     tcase_add_test(tc, slide_out_holds_beta_and_speeds_up);
     tcase_add_loop_test(tc, change_point_2, 0, (int)(sizeof(CP2) / sizeof(CP2[0])));
     tcase_add_test(tc, parallel_after_change_point_2);
+    tcase_add_test(tc, parallel_restarts_derivative);
     tcase_add_test(tc, slide_out_keeps_integral);
     tcase_add_test(tc, slide_out_timeout);
     suite_add_tcase(s, tc);

@@ -45,6 +45,8 @@ START_TEST(defaults)
     ck_assert_float_eq_tol(p.heading_limit_rad, SIXTY_DEG_F, 1e-6f);
     ck_assert_float_eq(p.yaw_rate_max_radps, 0.3f);
     ck_assert_float_eq(p.margin_k, 1.5f);
+    ck_assert_int_eq(p.derivative_source, DOCK_PID_D_ERROR_DIFFERENCE); /* the printed PID */
+    ck_assert_float_eq(p.derivative_filter_tau_s, 0.0f);
     ck_assert_int_eq(dock_touchdown_validate(&p), DOCK_OK);
 }
 END_TEST
@@ -250,7 +252,56 @@ START_TEST(pid_anti_windup_in_cross_track)
 }
 END_TEST
 
-/* In the cross-track phase the D term is kd * v_y (measured), so a jump of the y estimate with v_y
+/* The latch (eqs. 10-12) on a hand-made noisy input. P and D only (kp = 0.18, ki = 0, kd = 0.2,
+ * r_max = 0.3, k = 1.5, u_dock = 1, dt = 0.1), v_y = 0, the true offset 0.3 m held:
+ * Step 1, x = -10, y = 0.3: D = 0 (first step): beta = -0.054, d_f = 1.5 |0.054 pi / 0.6|
+ *   = 0.424115 m < d = 10: cross-track, psi_d = -0.054.
+ * Step 2, x = -2, y = 0.3: D = 0: the same beta and d_f, d = 2: cross-track.
+ * Step 3, x = -1, y = 0.4 (one fix 0.1 m off): P = 0.072, D = 0.2 * 0.1 / 0.1 = 0.2: beta = -0.272,
+ *   d_f = 1.5 * 0.272 pi / 0.6 = 2.136283 m >= d = 1: the law switches on this sample and
+ *   freezes beta = -0.272 (five times the -0.054 the true offset asks) and d_f = 2.136283 (without
+ *   the error d_f = 0.424 m: the switch would come 1.7 m later).
+ *   psi_d = -(beta/2) cos(pi s) + beta/2, s = 1 / 2.136283 = 0.468103: psi_d = -0.122394.
+ * Step 4, x = -0.5, y = 0.3 (the error gone): the PID is not stepped, beta stays -0.272:
+ *   s = 0.234051, psi_d = -0.035138.
+ * With derivative_source = measured_rate the same fix gives beta = -0.072 (P only: v_y = 0), so
+ *   d_f = 0.565487 < 1: no switch at step 3. */
+START_TEST(latch_freezes_a_noisy_sample)
+{
+    static const float xs[4] = {-10.0f, -2.0f, -1.0f, -0.5f};
+    static const float ys[4] = {0.3f, 0.3f, 0.4f, 0.3f};
+    static const float psi[4] = {-0.054f, -0.054f, -0.122394f, -0.035138f};
+    dock_touchdown_params_t p = p_only(0.3f, 1.5f);
+    dock_touchdown_state_t s;
+    dock_output_t out;
+    int k;
+    p.kd_rad_s_per_m = 0.2f;
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+    for (k = 0; k < 4; ++k) {
+        const dock_input_t in = core_input(xs[k], ys[k], 0.0f, 0.0f, 0.0f, 1.0f);
+        ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert_msg(fabsf(out.heading_ref_rad - psi[k]) < 1e-5f, "step %d: psi_d %.7f, expected %.7f", k + 1,
+                      (double)out.heading_ref_rad, (double)psi[k]);
+        ck_assert_int_eq(out.mode, (k < 2) ? DOCK_MODE_TD_CROSS_TRACK : DOCK_MODE_TD_FINAL_ALIGN);
+        if (k >= 2) {
+            ck_assert_float_eq_tol(s.beta_rad, -0.272f, 1e-6f);
+            ck_assert_float_eq_tol(s.d_f_m, 2.136283f, 1e-5f);
+        }
+    }
+    /* measured_rate: the same fix does not switch */
+    p.derivative_source = DOCK_PID_D_MEASURED_RATE;
+    ck_assert_int_eq(dock_touchdown_init(&s, &p), DOCK_OK);
+    for (k = 0; k < 3; ++k) {
+        const dock_input_t in = core_input(xs[k], ys[k], 0.0f, 0.0f, 0.0f, 1.0f);
+        ck_assert_int_eq(dock_touchdown_step(&s, &p, &in, &out), DOCK_OK);
+        ck_assert_int_eq(out.mode, DOCK_MODE_TD_CROSS_TRACK);
+    }
+    ck_assert_float_eq_tol(s.beta_rad, -0.072f, 1e-6f);
+    ck_assert_float_eq_tol(s.d_f_m, 0.565487f, 1e-5f);
+}
+END_TEST
+
+/* measured_rate: in the cross-track phase the D term is kd * v_y (measured), so a jump of the y estimate with v_y
  * unchanged moves beta by -(kp dy + ki (y + dy) dt) only. Defaults kp = 0.18, ki = 0.004,
  * kd = 0.2, dt = 0.1, far from the station (x = -150: d = 150 >> d_f).
  * Step 1, y = 0.3, v_y = 0.1: P = 0.054, I = 0.03 -> 0.00012, D = 0.02: beta = -0.07412.
@@ -264,6 +315,7 @@ START_TEST(position_jump_no_derivative_spike)
     dock_output_t out;
     dock_input_t in = core_input(-150.0f, 0.3f, 0.0f, 0.0f, 0.0f, 1.0f);
     set_defaults();
+    g_params.derivative_source = DOCK_PID_D_MEASURED_RATE;
     in.vel_y_mps = 0.1f;
     ck_assert_int_eq(dock_touchdown_init(&s, &g_params), DOCK_OK);
     ck_assert_int_eq(dock_touchdown_step(&s, &g_params, &in, &out), DOCK_OK);
@@ -332,6 +384,7 @@ static Suite *touchdown_suite(void)
     tc = tcase_create("anti_windup");
     tcase_add_test(tc, pid_anti_windup_in_cross_track);
     tcase_add_test(tc, position_jump_no_derivative_spike);
+    tcase_add_test(tc, latch_freezes_a_noisy_sample);
     suite_add_tcase(s, tc);
 
     tc = tcase_create("sequence");

@@ -4,18 +4,22 @@
  *        cross-track error with integral anti-windup (dock_pid.h; Fossen, ref. [40]).
  *
  *     e = y_B                                      (eq. 8)
- *     u = kp e + ki I + kd v_y   (I = integral of e dt) with |ki*I| <= integral_limit_rad,
- *                                |u| <= heading_limit_rad   (dock_pid_step_rate)
+ *     u = kp e + ki I + kd D     (I = integral of e dt) with |ki*I| <= integral_limit_rad,
+ *                                |u| <= heading_limit_rad
  *     psi_d = wrap(-u),   surge_ref = u_dock
  *
  * Sign: e > 0 (vehicle to starboard of the centre line) gives psi_d < 0, i.e. the vehicle turns
  * back towards the line. The integral supplies the crab angle that holds the line in a cross
- * current. The D term uses the measured rate of the error: the path is the x axis of {D}, so
- * de/dt = v_y over ground (dock_input_t.vel_y_mps) exactly. The position is not differenced, so a
- * jump of the position estimate (a USBL fix correcting the navigation filter) moves psi_d by
- * kp * dy only, with no derivative spike. Mode DOCK_MODE_CROSS_TRACK (DOCK_FLAG_MODE_CHANGED on the first valid step);
- * DOCK_FLAG_INTEGRATOR_LIMITED / DOCK_FLAG_OUTPUT_SATURATED from the PID; DOCK_FLAG_PAST_STATION
- * when x_B >= 0. Defaults: see docs/parameters.md for their derivation.
+ * current. The derivative D (dock_pid.h), by derivative_source:
+ *   error_difference (default; the survey's "PID control law, acting over e", III-C): the
+ *     backward difference (e_k - e_{k-1}) / dt_s of e as the law sees it (dock_pid_step), so a
+ *     jump of the position estimate (a USBL fix) enters as kd * jump / dt_s;
+ *   measured_rate (our option): de/dt = v_y over ground (dock_input_t.vel_y_mps; the path is the
+ *     x axis of {D}, so the two agree for a true position), and a jump moves psi_d by kp * dy
+ *     only (dock_pid_step_rate);
+ * either through a first-order filter of time constant derivative_filter_tau_s (0: none). Mode DOCK_MODE_CROSS_TRACK
+ * (DOCK_FLAG_MODE_CHANGED on the first valid step); DOCK_FLAG_INTEGRATOR_LIMITED / DOCK_FLAG_OUTPUT_SATURATED from the
+ * PID; DOCK_FLAG_PAST_STATION when x_B >= 0. Defaults: see docs/parameters.md for their derivation.
  */
 #ifndef LIBDOCK_CROSS_TRACK_H
 #define LIBDOCK_CROSS_TRACK_H
@@ -33,25 +37,27 @@ extern "C" {
 
 #define DOCK_CROSS_TRACK_DEFAULT_KP_RAD_PER_M       0.18f              /**< default kp [rad/m] (about 1 / 5.5 m) */
 #define DOCK_CROSS_TRACK_DEFAULT_KI_RAD_PER_M_S     0.004f             /**< default ki [rad/(m s)] */
-#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M     0.2f               /**< default kd [rad s/m] (per m/s of v_y) */
+#define DOCK_CROSS_TRACK_DEFAULT_KD_RAD_S_PER_M     0.2f               /**< default kd [rad s/m] (per m/s of de/dt) */
 #define DOCK_CROSS_TRACK_DEFAULT_INTEGRAL_LIMIT_RAD 1.0f               /**< default |ki*I| limit [rad] (57 deg) */
 #define DOCK_CROSS_TRACK_DEFAULT_HEADING_LIMIT_RAD  (DOCK_PI_F / 3.0f) /**< default |psi_d| limit [rad] (60 deg) */
 #define DOCK_CROSS_TRACK_MAX_HEADING_LIMIT_RAD      DOCK_HALF_PI_F /**< largest accepted heading limit [rad] (90 deg) */
 
 /** Parameters. */
 typedef struct {
-    float dt_s;               /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
-    float kp_rad_per_m;       /**< proportional gain [rad/m], >= 0; default 0.18 */
-    float ki_rad_per_m_s;     /**< integral gain [rad/(m s)], >= 0; default 0.004 */
-    float kd_rad_s_per_m;     /**< derivative gain [rad s/m] on the measured v_y [m/s], >= 0; default 0.2 */
-    float integral_limit_rad; /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
-    float heading_limit_rad;  /**< limit of |psi_d| [rad], 0 < limit <= pi/2; default pi/3 (60 deg) */
+    float dt_s;                /**< guidance step [s] (PID integration step), 0 < dt_s <= DOCK_MAX_DT_S; default 0.1 */
+    float kp_rad_per_m;        /**< proportional gain [rad/m], >= 0; default 0.18 */
+    float ki_rad_per_m_s;      /**< integral gain [rad/(m s)], >= 0; default 0.004 */
+    float kd_rad_s_per_m;      /**< derivative gain [rad s/m] on de/dt [m/s], >= 0; default 0.2 */
+    float integral_limit_rad;  /**< anti-windup limit of |ki*I| [rad], >= 0; default 1.0 */
+    float heading_limit_rad;   /**< limit of |psi_d| [rad], 0 < limit <= pi/2; default pi/3 (60 deg) */
+    int32_t derivative_source; /**< dock_pid_derivative_source_t: error_difference (0, default) or measured_rate (1) */
+    float derivative_filter_tau_s; /**< first-order filter of the derivative [s], [0, 1e4]; default 0 (none) */
 } dock_cross_track_params_t;
 
 /** State (caller-owned; never points at the params). */
 typedef struct {
     dock_law_core_t core; /**< marker DOCK_CROSS_TRACK_INIT_MARKER, mode (UNINIT or CROSS_TRACK), held heading */
-    dock_pid_state_t pid; /**< PID on e (D from v_y) */
+    dock_pid_state_t pid; /**< PID on e */
 } dock_cross_track_state_t;
 
 /**

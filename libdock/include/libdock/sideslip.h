@@ -4,9 +4,10 @@
  *
  * Phases (dock_mode_t):
  *  - DOCK_MODE_SS_CROSS_TRACK: cross-track PID (dock_pid.h) on e = y_B, psi_d = -PID(e) = beta.
- *    In this phase and in SS_PARALLEL the PID's D term is kd * v_y with the measured velocity over
- *    ground (vel_y_mps): both paths are parallel to the x axis, so de/dt = v_y exactly, and a jump
- *    of the position estimate moves psi_d by kp * dy only (dock_pid_step_rate).
+ *    In this phase and in SS_PARALLEL the PID's derivative comes from derivative_source as in
+ *    cross_track.h: the backward difference of e (error_difference, default) or v_y over ground
+ *    (measured_rate, our option: both paths are parallel to the x axis, so de/dt = v_y), through
+ *    the optional filter derivative_filter_tau_s.
  *    Change point 1 ("beta has settled"): for settle_time_s without interruption
  *    |e| <= settle_cross_track_m, |dy_B/dt| (vel_y_mps, over ground) <= settle_lateral_speed_mps
  *    and beta stays inside a band of settle_rate_radps * settle_time_s over the window (its mean
@@ -30,7 +31,13 @@
  *    ((y_B - y_off) sgn(y_off) <= 0). Abort (also to SS_PARALLEL) when the vehicle drifts the wrong
  *    way by more than settle_cross_track_m or after slide_max_time_s. The output of the step on
  *    which a phase ends is already the next phase's. The PID is not stepped here (its
- *    integral is kept; its D term reads v_y, so change point 2 brings no derivative kick).
+ *    integral is kept); when the parallel phase starts, its derivative is restarted
+ *    (dock_pid_restart_derivative: D = 0 on its first error_difference step), so neither the
+ *    jump of the error's reference to y_B - y_off nor the slide-out's stale previous error is
+ *    differenced into a kick. The same restart when change point 1 finds y_off already reached
+ *    (y_off != 0).
+ *    Change point 1 latches beta_1, one sample of the PID output (P, I and D of that step): a
+ *    noisy e at that step is held as the slide-out heading (docs/fidelity.md).
  *  - DOCK_MODE_SS_PARALLEL: the PID on e = y_B - y_off (path parallel to the axis), surge u_dock.
  *  - DOCK_MODE_SS_FINAL (change point 3: d = -x_B <= final_distance_m, entered from any phase):
  *    with the vector from the AUV to the station e_x = -x_B, e_y = -y_B, rho = |(e_x, e_y)|
@@ -85,7 +92,7 @@ typedef struct {
     float dt_s;                     /**< guidance step [s] (0.1) */
     float kp_rad_per_m;             /**< PID kp [rad/m] (0.18) */
     float ki_rad_per_m_s;           /**< PID ki [rad/(m s)] (0.004) */
-    float kd_rad_s_per_m;           /**< PID kd [rad s/m] on the measured v_y [m/s] (0.3) */
+    float kd_rad_s_per_m;           /**< PID kd [rad s/m] on de/dt [m/s] (0.3) */
     float integral_limit_rad;       /**< |ki*I| limit [rad] (0.9) */
     float heading_limit_rad;        /**< |beta| limit [rad], (0, pi/2] (1.2217: 70 deg) */
     float settle_cross_track_m;     /**< change point 1: |e| bound [m] (0.5) */
@@ -104,6 +111,8 @@ typedef struct {
     float offset_m;                 /**< fixed offset |y_off| [m] (3.0, the survey's "around 3 m") */
     float offset_min_current_mps;   /**< fixed offset: |v_c| below this has no side, y_off = 0 [m/s] (0.05) */
     int32_t final_blend;            /**< dock_sideslip_blend_t: printed (0, default) or endpoints (1) */
+    int32_t derivative_source; /**< dock_pid_derivative_source_t: error_difference (0, default) or measured_rate (1) */
+    float derivative_filter_tau_s; /**< first-order filter of the derivative [s], [0, 1e4] (0: none) */
 } dock_sideslip_params_t;
 
 /** State (caller-owned). */
