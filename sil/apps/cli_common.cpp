@@ -6,7 +6,7 @@
 
 #include "sil/base/text.hpp"
 #include "sil/pil/pil_link.hpp"
-#include "sil/vehicle/law_settings.hpp"
+#include "sil/run/settings.hpp"
 
 namespace sil::cli {
 
@@ -29,9 +29,10 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program) {
 
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate) {
     app.add_option("--set", *sets,
-                   "set a law parameter, METHOD.PARAM=VALUE (repeatable; a choice parameter takes its name or "
-                   "number; dock-sim --list-params METHOD shows the table)")
-        ->type_name("METHOD.PARAM=VALUE")
+                   "set a parameter of a law or of the bench, TABLE.PARAM=VALUE: TABLE a method, or usbl, dvl, "
+                   "ahrs, depth, navigation, station (repeatable; a choice parameter takes its name or number; "
+                   "dock-sim --list-params TABLE shows the table; docs/parameters.md)")
+        ->type_name("TABLE.PARAM=VALUE")
         ->allow_extra_args(false)
         ->take_all();
     app.add_option("--station-estimate", *station_estimate,
@@ -42,12 +43,12 @@ void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string*
         ->capture_default_str();
 }
 
-std::vector<LawSetting> resolve_sets(const std::vector<std::string>& sets) {
-    std::vector<LawSetting> out;
+std::vector<Setting> resolve_sets(const std::vector<std::string>& sets) {
+    std::vector<Setting> out;
     try {
         for (const std::string& s : sets)
-            out.push_back(parse_law_setting(s));
-        return normalise_law_settings(out);
+            out.push_back(parse_setting(s));
+        return normalise_settings(out);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--set: ") + e.what());
     }

@@ -28,9 +28,9 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program);
 /// Adds --set (repeatable) and --station-estimate fixes|filtered.
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate);
 
-/// Resolves the --set texts through libdock's parameter table and normalises them (see
-/// normalise_law_settings); throws UsageError naming the option.
-std::vector<LawSetting> resolve_sets(const std::vector<std::string>& sets);
+/// Resolves the --set texts through the settings catalog (sil/run/settings.hpp: the laws' and the
+/// bench's tables) and normalises them; throws UsageError naming the option.
+std::vector<Setting> resolve_sets(const std::vector<std::string>& sets);
 
 /// Adds --pil [FIRMWARE]: the law runs on the Cortex-M4F firmware in QEMU (docs/pil.md).
 CLI::Option* add_pil_option(CLI::App& app, std::string* firmware);

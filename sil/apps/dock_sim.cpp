@@ -17,8 +17,8 @@
 #include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sweep/sweep_request.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace {
@@ -60,8 +60,10 @@ void build(CLI::App& app, Line* l) {
     app.add_flag("--zero-wall-time", l->zero_wall_time, "write wall_time_s = 0 (byte-comparable logs)");
     sil::cli::add_law_options(app, &l->sets, &l->station_estimate);
     sil::cli::add_pil_option(app, &l->pil);
-    app.add_option("--list-params", l->list_params, "print the parameter table of a method (units, ranges, defaults)")
-        ->type_name("METHOD");
+    app.add_option("--list-params", l->list_params,
+                   "print the parameter table of a method or of usbl, dvl, ahrs, depth, navigation, station (units, "
+                   "ranges, defaults, sources)")
+        ->type_name("TABLE");
 }
 
 sil::RunSpec spec_of(const Line& l) {
@@ -86,10 +88,9 @@ sil::RunSpec spec_of(const Line& l) {
     if (!l.log.empty()) spec.log_path = l.log;
     spec.zero_wall_time = l.zero_wall_time;
     spec.law_settings = sil::cli::resolve_sets(l.sets);
-    for (const sil::LawSetting& x : spec.law_settings) {
-        if (x.method_id != spec.method_id) {
-            throw sil::cli::UsageError("--set " + sil::law_setting_text(x) + ": not a parameter of --method " +
-                                       l.method);
+    for (const sil::Setting& x : spec.law_settings) {
+        if (sil::is_law_table(x.table_id) && x.table_id != spec.method_id) {
+            throw sil::cli::UsageError("--set " + sil::setting_text(x) + ": not a parameter of --method " + l.method);
         }
     }
     spec.station_estimate = l.station_estimate;
@@ -120,13 +121,13 @@ int main(int argc, char** argv) {
     sil::RunSpec spec;
     try {
         if (!l.list_params.empty()) {
-            int id = 0;
+            std::string text;
             try {
-                id = sil::method_id(l.list_params);
+                text = sil::setting_table_text(l.list_params);
             } catch (const std::invalid_argument& e) {
                 throw sil::cli::UsageError(std::string("--list-params: ") + e.what());
             }
-            std::fputs(sil::law_param_table_text(id).c_str(), stdout);
+            std::fputs(text.c_str(), stdout);
             return 0;
         }
         if (l.method.empty()) throw sil::cli::UsageError("--method is required");

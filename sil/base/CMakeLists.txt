@@ -1,3 +1,3 @@
 # base: see README.md.
-sil_add_layer(sil_base angle.cpp param_check.cpp text.cpp)
+sil_add_layer(sil_base angle.cpp param_check.cpp settings.cpp text.cpp)
 target_link_libraries(sil_base PUBLIC Eigen3::Eigen)

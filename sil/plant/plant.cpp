@@ -243,6 +243,8 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
     dGeomSetOffsetRotation(hull_, off);
 
     station_ = std::make_unique<StationGeometry>(station, space_);
+    ray_ = dCreateRay(nullptr, 1.0);
+    dGeomRaySetParams(ray_, 1, 0);  // first contact, no backface culling: any crossing counts
     const std::array<double, 6>& b = station_->bounds();
     const double reach = 0.5 * vehicle.length_m + opt_.near_margin_m;
     for (int i = 0; i < 3; ++i) {
@@ -253,6 +255,9 @@ Plant::Plant(const VehicleParams& vehicle, const StationParams& station, const P
 
 Plant::~Plant() {
     station_.reset();
+    if (ray_ != nullptr) {
+        dGeomDestroy(ray_);
+    }
     if (hull_ != nullptr) {
         dGeomDestroy(hull_);
     }
@@ -433,6 +438,29 @@ void Plant::add_contact_step_wrench(const Eigen::Matrix3d& R, const Vector6d& nu
             dJointSetLMotorParam(j, kFMax[q], dInfinity);
         }
     }
+}
+
+bool Plant::segment_clear(const double a[3], const double b[3]) const {
+    constexpr double kEndMarginM = 1e-3;  // an end on a surface does not block itself
+    const double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(len > 2.0 * kEndMarginM)) {
+        return true;
+    }
+    const double u[3] = {d[0] / len, d[1] / len, d[2] / len};
+    dGeomRaySet(ray_, a[0] + kEndMarginM * u[0], a[1] + kEndMarginM * u[1], a[2] + kEndMarginM * u[2], u[0], u[1],
+                u[2]);
+    dGeomRaySetLength(ray_, len - 2.0 * kEndMarginM);
+    dContactGeom c[1];
+    if (dCollide(ray_, hull_, 1, c, sizeof(dContactGeom)) > 0) {
+        return false;
+    }
+    const std::lock_guard<std::mutex> lock(ode_trimesh_mutex());
+    if (dCollide(ray_, station_->geom(), 1, c, sizeof(dContactGeom)) > 0) {
+        return false;
+    }
+    return station_->end_stop_geom() == nullptr ||
+           dCollide(ray_, station_->end_stop_geom(), 1, c, sizeof(dContactGeom)) == 0;
 }
 
 void Plant::step(double dt_s, const std::array<double, 3>& setpoints) {

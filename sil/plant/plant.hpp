@@ -135,6 +135,11 @@ class Plant {
 
     const PlantTruth& truth() const { return truth_; }
     const ThrusterState& thruster_state() const { return thrusters_.state(); }
+    /// True when the straight segment from a to b ({D}, m) crosses neither the station (its
+    /// trimesh and end stop) nor the hull: a ray cast against the ODE geometry of the last step
+    /// (the USBL's line of sight, docs/sensing.md). The last millimetre at each end is not
+    /// tested, so an end on a surface does not block itself. Takes ode_trimesh_mutex().
+    bool segment_clear(const double a[3], const double b[3]) const;
     const Hydrodynamics& hydrodynamics() const { return hydro_; }
     const VehicleParams& vehicle_params() const { return hydro_.params(); }
     const StationGeometry& station() const { return *station_; }
@@ -162,6 +167,7 @@ class Plant {
     dSpaceID space_ = nullptr;
     dBodyID body_ = nullptr;
     dGeomID hull_ = nullptr;
+    dGeomID ray_ = nullptr;  // segment_clear's ray (in no space: it never takes part in contacts)
     dJointGroupID contact_group_ = nullptr;
     std::unique_ptr<FreeBodyStepper> free_step_;              // every (sub)step without contact joints
     dMass rigid_mass_{};                                      // what free_step_ divides by: m, I (open water as before)

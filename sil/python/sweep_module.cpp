@@ -35,6 +35,7 @@
 #include "sil/plant/plant.hpp"
 #include "sil/run/outcome.hpp"
 #include "sil/run/run.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sweep/sweep_engine.hpp"
 #include "sweep_cli.hpp"
 #ifdef LIBDOCK_SWEEP_FAKE_RUN
@@ -243,6 +244,34 @@ NB_MODULE(libdock_sweep, m) {
         "Parses dock-sweep's command line (without the program name) with dock-sweep's code; raises UsageError with "
         "the message dock-sweep prints.");
     m.def("sweep_help", &sil::sweep_help, "dock-sweep's --help text.");
+    m.def(
+        "setting_table_names",
+        [] {
+            std::vector<std::string> out;
+            for (const sil::SettingTable& t : sil::setting_catalog().tables())
+                out.push_back(t.name);
+            return out;
+        },
+        "The names of every --set table: the methods, then usbl, dvl, ahrs, depth, navigation, station.");
+    m.def(
+        "setting_table",
+        [](const std::string& name) {
+            nb::list out;
+            for (const sil::SettingRow& r : sil::setting_catalog().table(name).rows) {
+                nb::dict d;
+                d["name"] = r.name;
+                d["unit"] = r.unit;
+                d["choices"] = r.choices;
+                d["min"] = r.min_value;
+                d["max"] = r.max_value;
+                d["default"] = r.default_value;
+                d["settable"] = r.fixed.empty();
+                d["source"] = r.source;
+                out.append(d);
+            }
+            return out;
+        },
+        "name"_a, "The rows of one --set table (dicts: name, unit, choices, min, max, default, settable, source).");
 
     nb::class_<WorkListHandle>(m, "WorkList", "The work list of a request in execution order (sil::WorkList).")
         .def(

@@ -5,11 +5,14 @@
 
 namespace sil {
 
-PlantSide::PlantSide(Bus& bus, int level, std::uint64_t seed, double plant_step_s) : bus_(bus), level_(level) {
+PlantSide::PlantSide(Bus& bus, int level, std::uint64_t seed, double plant_step_s, const PlantSideConfig& config)
+    : bus_(bus), level_(level), publish_truth_(config.publish_truth), plant_(sparus2_params(), config.station),
+      line_of_sight_(plant_) {
     bus_.subscribe(channel::kThrusterCmd, &PlantSide::on_cmd, this);
     bus_.listen(channel::kThrusterCmd);
     if (level_ >= 2) {
-        sensors_.reset(new SensorSuite(default_sensor_params(), plant_step_s, seed));
+        sensors_.reset(new SensorSuite(config.sensors, plant_step_s, seed));
+        sensors_->set_line_of_sight(&line_of_sight_);
     }
 }
 
@@ -35,7 +38,7 @@ void PlantSide::publish(std::int64_t utime, double t_s, bool control_tick, bool 
             bus_.publish(channel::kAhrsDepth, out.ahrs_depth);
         }
     }
-    if ((level_ == 1 && control_tick) || log_tick) {
+    if (((level_ == 1 || publish_truth_) && control_tick) || log_tick) {
         bus_.publish(channel::kPlantTruth, truth_message(utime, truth));
     }
     if (log_tick) {

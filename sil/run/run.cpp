@@ -17,12 +17,15 @@
 #include "sil/base/sim_time.hpp"
 #include "sil/messaging/bus.hpp"
 #include "sil/messaging/event_log.hpp"
+#include "sil/plant/station_settings.hpp"
 #include "sil/run/plant_side.hpp"
 #include "sil/run/run_recorder.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sensing/rng.hpp"
 #include "sil/sensing/seed.hpp"
+#include "sil/sensing/sensing_settings.hpp"
 #include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/vehicle_side.hpp"
@@ -84,8 +87,9 @@ void check_start(const RunSpec& spec, const StationParams& station, const Vehicl
 }
 
 // Navigation prior (Levels 2/3): a surface fix of the start with a drawn error.
-NavPrior navigation_prior(int level, const StartState& start, uint64_t seed) {
+NavPrior navigation_prior(int level, const StartState& start, uint64_t seed, double sigma_m) {
     NavPrior prior;
+    prior.sigma_m = sigma_m;
     prior.heading_rad = start.heading_rad;
     prior.x_m = start.x_m;
     prior.y_m = start.y_m;
@@ -110,7 +114,8 @@ GuidanceConfig guidance_config(const RunSpec& spec, double u_dock, const LowLeve
 
 // The result's identity and configuration; the recorder and the end of the loop fill the rest.
 dock::run_result_t result_skeleton(const RunSpec& spec, uint64_t seed, double u_dock, const StartState& start,
-                                   StationEstimate station_mode, double vehicle_mass_kg, double time_limit_s) {
+                                   StationEstimate station_mode, bool truth_information, double vehicle_mass_kg,
+                                   double time_limit_s) {
     dock::run_result_t r{};
     r.schema_version = 2;
     r.method = method_name(spec.method_id);
@@ -125,8 +130,8 @@ dock::run_result_t result_skeleton(const RunSpec& spec, uint64_t seed, double u_
     r.start_x_m = start.x_m;
     r.start_y_m = start.y_m;
     r.start_heading_rad = start.heading_rad;
-    r.law_settings = law_settings_text(spec.law_settings);
-    r.station_estimate = (spec.level == 1) ? "truth" : station_estimate_name(station_mode);
+    r.law_settings = settings_text(spec.law_settings);
+    r.station_estimate = (spec.level == 1 || truth_information) ? "truth" : station_estimate_name(station_mode);
     r.vehicle_mass_kg = vehicle_mass_kg;
     r.time_limit_s = time_limit_s;
     return r;
@@ -250,7 +255,16 @@ dock::run_result_t run_one(const RunSpec& spec) {
         bus.subscribe(".*", &EventLogWriter::on_event, log.get());
         bus.listen_all();
     }
-    PlantSide plant_side(bus, spec.level, seed, kPlantStepS);
+    // What the run's settings make of the sensors, the navigation and the station (the laws'
+    // rows go to the guidance adapter).
+    const SensingConfig sensing = sensing_config(spec.law_settings);
+    const bool truth_information =
+        spec.level >= 2 && sensing.information == static_cast<int>(NavigationInformation::Truth);
+    PlantSideConfig plant_config;
+    plant_config.sensors = sensing.sensors;
+    plant_config.station = station_params(spec.law_settings);
+    plant_config.publish_truth = truth_information;
+    PlantSide plant_side(bus, spec.level, seed, kPlantStepS, plant_config);
     const StationParams& station = plant_side.plant().station().params();
     const VehicleParams& vehicle = plant_side.plant().vehicle_params();
     check_start(spec, station, vehicle);
@@ -259,10 +273,12 @@ dock::run_result_t run_one(const RunSpec& spec) {
                                   : automatic_time_limit_s(std::hypot(start.x_m, start.y_m), u_dock);
     const LoopSteps steps = loop_steps(kPlantStepS, time_limit);
     const LowLevelControlParams cparams = controller_params_for(vehicle, loop_rates::kControlPeriodS);
-    VehicleSide vehicle_side(bus, spec.level, navigation_prior(spec.level, start, seed), station_mode,
-                             guidance_config(spec, u_dock, cparams), cparams, log != nullptr);
+    VehicleSide vehicle_side(bus, spec.level, navigation_prior(spec.level, start, seed, sensing.prior_sigma_m),
+                             station_mode, guidance_config(spec, u_dock, cparams), cparams, log != nullptr,
+                             sensing.navigation, truth_information);
     plant_side.plant().reset(start.x_m, start.y_m, start.heading_rad, spec.current_x_mps, spec.current_y_mps);
-    dock::run_result_t r = result_skeleton(spec, seed, u_dock, start, station_mode, vehicle.mass_kg, time_limit);
+    dock::run_result_t r =
+        result_skeleton(spec, seed, u_dock, start, station_mode, truth_information, vehicle.mass_kg, time_limit);
     RunRecorder recorder(station, steps.dt_s);
 
     // ---- the loop, then the result (the event log's last event)

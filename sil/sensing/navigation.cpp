@@ -56,11 +56,25 @@ NavigationParams default_navigation_params(const SensorParams& s) {
     NavigationParams p;
     const UsblParams& u = s.usbl;
     // The vehicle knows the device's nominal figures, not this run's draws.
-    p.usbl_range_sigma_m = 0.5 * u.sound_speed_mps * u.tof_sigma_s;
-    p.usbl_axis_sigma = (u.sound_speed_mps / u.carrier_hz) * u.phase_sigma_rad / (2.0 * kPi * u.baseline_m);
-    p.usbl_scale_sigma = 2.0 * u.sound_speed_sigma_mps / u.sound_speed_mps;
+    if (u.model == static_cast<int>(UsblModelKind::Stonefish)) {
+        // The Stonefish model (sensors.hpp): no time-of-flight range term and no per-run scale; a
+        // per-fix fractional noise of each coordinate, the phase term, and the fixed scale e_d / d.
+        const UsblStonefishParams& f = u.stonefish;
+        const bool header = f.noise_units == static_cast<int>(StonefishNoiseUnits::Header);
+        p.usbl_range_sigma_m = header ? 0.5 * u.sound_speed_mps * f.tof_sigma : 0.0;
+        const double sv = header ? f.sound_velocity_sigma / u.sound_speed_mps : f.sound_velocity_sigma;
+        p.usbl_fraction_sigma = header ? sv : std::hypot(f.tof_sigma, sv);
+        p.usbl_axis_sigma = (u.sound_speed_mps / f.carrier_hz) * f.phase_sigma_rad / (2.0 * kPi * f.baseline_m);
+        p.usbl_scale_sigma = std::fabs(f.baseline_error_m / f.baseline_m);
+    } else {
+        p.usbl_range_sigma_m = 0.5 * u.sound_speed_mps * u.tof_sigma_s;
+        p.usbl_axis_sigma = (u.sound_speed_mps / u.carrier_hz) * u.phase_sigma_rad / (2.0 * kPi * u.baseline_m);
+        p.usbl_scale_sigma = 2.0 * u.sound_speed_sigma_mps / u.sound_speed_mps;
+    }
     p.usbl_lever_arm_x_m = u.lever_arm_m[0];
     p.usbl_lever_arm_y_m = u.lever_arm_m[1];
+    p.transponder_x_m = u.transponder_m[0];
+    p.transponder_y_m = u.transponder_m[1];
     p.heading_sigma_rad = s.ahrs_depth.heading_sigma_rad;
     p.heading_bias_sigma_rad = s.ahrs_depth.heading_bias_sigma_rad;
     p.dvl_bottom_sigma_mps = s.dvl.bottom_sigma_mps;
@@ -74,8 +88,13 @@ void validate_navigation_params(const NavigationParams& p) {
     require.nonnegative(p.usbl_range_sigma_m, "usbl_range_sigma_m");
     require.nonnegative(p.usbl_axis_sigma, "usbl_axis_sigma");
     require.nonnegative(p.usbl_scale_sigma, "usbl_scale_sigma");
+    require.nonnegative(p.usbl_fraction_sigma, "usbl_fraction_sigma");
     require(std::isfinite(p.usbl_lever_arm_x_m) && std::isfinite(p.usbl_lever_arm_y_m),
             "usbl_lever_arm_x_m and usbl_lever_arm_y_m must be finite");
+    require(std::isfinite(p.transponder_x_m) && std::isfinite(p.transponder_y_m),
+            "transponder_x_m and transponder_y_m must be finite");
+    require(std::isfinite(p.reference_x_m) && std::fabs(p.reference_x_m) <= 10.0,
+            "reference_x_m must be finite and within 10 m of the CG");
     require.nonnegative(p.heading_sigma_rad, "heading_sigma_rad");
     require.nonnegative(p.heading_bias_sigma_rad, "heading_bias_sigma_rad");
     require.nonnegative(p.scale_drift_time_s, "scale_drift_time_s");
@@ -163,6 +182,7 @@ void Navigation::reset(int level, const NavPrior& prior, StationEstimate mode) {
     est_.y_m = prior.y_m;
     est_.z_m = prior.z_m;
     est_.heading_rad = heading_rad_;
+    out_ = est_;
 }
 
 // ------------------------------------------------------------------------------------- inputs
@@ -271,7 +291,17 @@ const dock::nav_estimate_t& Navigation::step(double t_s) {
     t_last_s_ = t_s;
     est_.utime = static_cast<std::int64_t>(std::llround(t_s * kUsPerS));
     est_.level = static_cast<std::int8_t>(level_);
-    return est_;
+    out_ = est_;
+    if (params_.reference_x_m != 0.0) {
+        // The point at body x = a from the CG: p + a (cos psi, sin psi), v + r a (-sin psi, cos psi).
+        const double a = params_.reference_x_m;
+        const double c = std::cos(out_.heading_rad), s = std::sin(out_.heading_rad);
+        out_.x_m += a * c;
+        out_.y_m += a * s;
+        out_.vel_x_mps -= out_.yaw_rate_radps * a * s;
+        out_.vel_y_mps += out_.yaw_rate_radps * a * c;
+    }
+    return out_;
 }
 
 void Navigation::step_truth(double /*t_s*/) {
@@ -481,9 +511,11 @@ Eigen::Matrix2d Navigation::systematic_cov(const Eigen::Vector2d& p) const noexc
     const double v = params_.heading_bias_sigma_rad * params_.heading_bias_sigma_rad;
     const double e_sin2 = 0.5 * (1.0 - std::exp(-2.0 * v));
     const double e_cos2 = 1.5 - 2.0 * std::exp(-0.5 * v) + 0.5 * std::exp(-2.0 * v);
-    const Eigen::Vector2d jp(-p.y(), p.x());
+    // p is taken from the transponder, about which the errors rotate and scale the fixes.
+    const Eigen::Vector2d pt = p - Eigen::Vector2d(params_.transponder_x_m, params_.transponder_y_m);
+    const Eigen::Vector2d jp(-pt.y(), pt.x());
     return e_sin2 * (jp * jp.transpose()) +
-           (e_cos2 + params_.usbl_scale_sigma * params_.usbl_scale_sigma) * (p * p.transpose());
+           (e_cos2 + params_.usbl_scale_sigma * params_.usbl_scale_sigma) * (pt * pt.transpose());
 }
 
 bool Navigation::fix_position(const dock::usbl_fix_t& fix, FixPosition& out) const noexcept {
@@ -501,6 +533,9 @@ bool Navigation::fix_position(const dock::usbl_fix_t& fix, FixPosition& out) con
     const Eigen::Vector2d rel_b = rel_t + Eigen::Vector2d(q.usbl_lever_arm_x_m, q.usbl_lever_arm_y_m);
     const Eigen::Matrix2d Rpsi = rot2(psi_m);
     out.z = -(Rpsi * rel_b);
+    if (q.transponder_x_m != 0.0 || q.transponder_y_m != 0.0) {
+        out.z += Eigen::Vector2d(q.transponder_x_m, q.transponder_y_m);  // the transponder's place on the station
+    }
 
     // Measurement covariance (Tong's per-axis model, linearised): the time-of-flight term moves
     // both axes along the line of sight, sigma_R u u^T with u = fix / R; the phase term adds
@@ -509,8 +544,9 @@ bool Navigation::fix_position(const dock::usbl_fix_t& fix, FixPosition& out) con
     // not in R: they are the same for every fix of a run (see systematic_cov).
     const double r = std::max(fix.range_m, 1e-6);
     const Eigen::Vector2d u = rel_t / r;
-    const Eigen::Matrix2d Sb = (q.usbl_range_sigma_m * q.usbl_range_sigma_m) * (u * u.transpose()) +
-                               Eigen::Matrix2d::Identity() * std::pow(r * q.usbl_axis_sigma, 2);
+    const double range_var = q.usbl_range_sigma_m * q.usbl_range_sigma_m + std::pow(r * q.usbl_fraction_sigma, 2);
+    const Eigen::Matrix2d Sb =
+        range_var * (u * u.transpose()) + Eigen::Matrix2d::Identity() * std::pow(r * q.usbl_axis_sigma, 2);
     const Eigen::Vector2d jz(-out.z.y(), out.z.x());  // J z: the direction a heading error moves z
     Eigen::Matrix2d Rm =
         Rpsi * Sb * Rpsi.transpose() + (q.heading_sigma_rad * q.heading_sigma_rad) * (jz * jz.transpose());

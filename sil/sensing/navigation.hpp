@@ -62,8 +62,14 @@ struct NavigationParams {
         2.0 * 3.0 / 1500.0;  ///< sigma of the run's horizontal scale error of the fixes, 2 sigma_c / c [1]
     double scale_drift_time_s =
         10.0;  ///< memory over which the fixes' scale error acts as a velocity bias (tuning) [s]
-    double usbl_lever_arm_x_m = 0.50;                   ///< transceiver position from the CG, body x [m]
-    double usbl_lever_arm_y_m = 0.0;                    ///< transceiver position from the CG, body y [m]
+    double usbl_fraction_sigma = 0.0;  ///< per-fix, per-axis fractional noise of the fix coordinates (the
+                                       ///< Stonefish model's time-of-flight and sound-velocity terms) [1]
+    double usbl_lever_arm_x_m = 0.50;  ///< transceiver position from the CG, body x [m]
+    double usbl_lever_arm_y_m = 0.0;   ///< transceiver position from the CG, body y [m]
+    double transponder_x_m = 0.0;      ///< the transponder on the station, {D} x [m] (known)
+    double transponder_y_m = 0.0;      ///< the transponder on the station, {D} y [m] (known)
+    double reference_x_m = 0.0;        ///< the published position is of the point at this body x from the CG [m]
+                                       ///< (0: the CG, the laws' reference point; docs/sensing.md)
     double heading_sigma_rad = 0.1 * kPi / 180.0;       ///< AHRS white heading noise [rad]
     double heading_bias_sigma_rad = 1.0 * kPi / 180.0;  ///< sigma of the AHRS per-run heading bias [rad]
     double dvl_bottom_sigma_mps = 0.003;                ///< bottom-track noise per axis [m/s]
@@ -135,7 +141,7 @@ class Navigation {
     /// call). Throws std::invalid_argument for a non-finite t_s or one before the previous step.
     const dock::nav_estimate_t& step(double t_s);
 
-    const dock::nav_estimate_t& estimate() const noexcept { return est_; }
+    const dock::nav_estimate_t& estimate() const noexcept { return out_; }
     const NavStats& stats() const noexcept { return stats_; }
     StationEstimate mode() const noexcept { return mode_; }
     /// The Kalman filter's own position and covariance (every mode; what Filtered publishes).
@@ -240,7 +246,8 @@ class Navigation {
     Eigen::Matrix2d held_qsum_ = Eigen::Matrix2d::Zero();
     int held_consecutive_rejects_ = 0;
     NavStats stats_{};
-    dock::nav_estimate_t est_{};
+    dock::nav_estimate_t est_{};  // the CG's estimate
+    dock::nav_estimate_t out_{};  // what step() publishes: est_ moved to the reference point
 };
 
 }  // namespace sil

@@ -76,6 +76,33 @@ void validate_sensor_params(const SensorParams& p) {
     require.nonnegative(u.outlier_bearing_max_rad, "usbl.outlier_bearing_max_rad");
     require(u.outlier_bearing_max_rad >= u.outlier_bearing_min_rad && u.outlier_bearing_max_rad <= kPi,
             "usbl.outlier_bearing_max_rad must be in [usbl.outlier_bearing_min_rad, pi]");
+    require(u.model == static_cast<int>(UsblModelKind::Tong) || u.model == static_cast<int>(UsblModelKind::Stonefish),
+            "usbl.model must be 0 (tong) or 1 (stonefish)");
+    for (int i = 0; i < 3; ++i) {
+        require(std::isfinite(u.transponder_m[i]) && std::fabs(u.transponder_m[i]) <= 100.0,
+                "usbl.transponder_m components must be finite and within 100 m of the station centre");
+    }
+    const double half_pi = 0.5 * kPi;
+    require(std::isfinite(u.min_elevation_rad) && std::isfinite(u.max_elevation_rad) &&
+                u.min_elevation_rad >= -half_pi && u.max_elevation_rad <= half_pi &&
+                u.min_elevation_rad <= u.max_elevation_rad,
+            "usbl.min_elevation_rad <= usbl.max_elevation_rad, both in [-pi/2, pi/2]");
+    require(std::isfinite(u.transponder_min_elevation_rad) && std::isfinite(u.transponder_max_elevation_rad) &&
+                u.transponder_min_elevation_rad >= -half_pi && u.transponder_max_elevation_rad <= half_pi &&
+                u.transponder_min_elevation_rad <= u.transponder_max_elevation_rad,
+            "usbl.transponder_min_elevation_rad <= usbl.transponder_max_elevation_rad, both in [-pi/2, pi/2]");
+    const UsblStonefishParams& f = u.stonefish;
+    require.positive(f.carrier_hz, "usbl.sf_carrier_hz");
+    require.positive(f.baseline_m, "usbl.sf_baseline_m");
+    require.nonnegative(f.tof_sigma, "usbl.sf_tof_sigma");
+    require.nonnegative(f.sound_velocity_sigma, "usbl.sf_sound_velocity_sigma");
+    require.nonnegative(f.phase_sigma_rad, "usbl.sf_phase_sigma_rad");
+    require(std::isfinite(f.baseline_error_m) && std::fabs(f.baseline_error_m) < f.baseline_m,
+            "usbl.sf_baseline_error_m must be finite and smaller than usbl.sf_baseline_m in magnitude");
+    require.nonnegative(f.depth_sigma_m, "usbl.sf_depth_sigma_m");
+    require(f.noise_units == static_cast<int>(StonefishNoiseUnits::Code) ||
+                f.noise_units == static_cast<int>(StonefishNoiseUnits::Header),
+            "usbl.sf_noise_units must be 0 (code) or 1 (header)");
     const DvlParams& d = p.dvl;
     require.positive(d.rate_hz, "dvl.rate_hz");
     require.nonnegative(d.bottom_sigma_mps, "dvl.bottom_sigma_mps");
@@ -128,7 +155,63 @@ double UsblModel::cosine_scale() const noexcept {
     return range_scale() * params_.baseline_m / (params_.baseline_m + params_.baseline_error_m);
 }
 
-bool UsblModel::measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix) noexcept {
+namespace {
+
+// Elevation of vector v above the horizontal plane of its frame (z down: up is -z) [rad].
+double elevation_of(double x, double y, double z) { return std::atan2(-z, std::hypot(x, y)); }
+
+}  // namespace
+
+bool UsblModel::in_view(const SensorTruth& truth) const noexcept {
+    const Eigen::Matrix3d Rnb = rot_nb(truth.rpy_rad);
+    const Eigen::Vector3d lever(params_.lever_arm_m[0], params_.lever_arm_m[1], params_.lever_arm_m[2]);
+    const Eigen::Vector3d p(truth.pos_m[0], truth.pos_m[1], truth.pos_m[2]);
+    const Eigen::Vector3d t(params_.transponder_m[0], params_.transponder_m[1], params_.transponder_m[2]);
+    const Eigen::Vector3d rel_d = t - (p + Rnb * lever);  // transceiver -> transponder, {D}
+    const Eigen::Vector3d rel_b = Rnb.transpose() * rel_d;
+    const double e_b = elevation_of(rel_b.x(), rel_b.y(), rel_b.z());
+    const double e_t = elevation_of(-rel_d.x(), -rel_d.y(), -rel_d.z());
+    return e_b >= params_.min_elevation_rad && e_b <= params_.max_elevation_rad &&
+           e_t >= params_.transponder_min_elevation_rad && e_t <= params_.transponder_max_elevation_rad;
+}
+
+bool UsblModel::geometry(const SensorTruth& truth, const LineOfSight* los, double rel[3], double* range) noexcept {
+    // The transponder T seen from the transceiver (at the lever arm l from the CG), in the body
+    // frame: r_b = R_nb^T (T - p) - l. (For T = 0 exactly the expression of the previous model.)
+    const Eigen::Matrix3d Rnb = rot_nb(truth.rpy_rad);
+    const Eigen::Vector3d lever(params_.lever_arm_m[0], params_.lever_arm_m[1], params_.lever_arm_m[2]);
+    const Eigen::Vector3d rel_d(params_.transponder_m[0] - truth.pos_m[0], params_.transponder_m[1] - truth.pos_m[1],
+                                params_.transponder_m[2] - truth.pos_m[2]);
+    const Eigen::Vector3d rel_b = Rnb.transpose() * rel_d - lever;
+    *range = rel_b.norm();
+    for (int i = 0; i < 3; ++i) {
+        rel[i] = rel_b[i];
+    }
+    if (*range < params_.min_range_m || *range > params_.max_range_m) {
+        return false;
+    }
+    if (!in_view(truth)) {
+        ++stats_.out_of_view;
+        return false;
+    }
+    if (params_.occlusion && los != nullptr) {
+        const Eigen::Vector3d a = Eigen::Vector3d(truth.pos_m[0], truth.pos_m[1], truth.pos_m[2]) + Rnb * lever;
+        const double pa[3] = {a.x(), a.y(), a.z()};
+        if (!los->clear(pa, params_.transponder_m)) {
+            ++stats_.occluded;
+            return false;
+        }
+    }
+    return true;
+}
+
+bool UsblModel::measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix, const LineOfSight* los) noexcept {
+    return params_.model == static_cast<int>(UsblModelKind::Stonefish) ? measure_stonefish(t_s, truth, fix, los)
+                                                                       : measure_tong(t_s, truth, fix, los);
+}
+
+bool UsblModel::measure_tong(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix,
+                             const LineOfSight* los) noexcept {
     // Fixed number of draws per ping, whatever the branch: 2 uniforms (dropout, outlier),
     // 5 normals (time of flight, phase x, phase y, depth at each end), 4 uniforms (outlier
     // magnitudes and signs).
@@ -145,21 +228,14 @@ bool UsblModel::measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& 
     const double u_sb = rng_.uniform();
     ++stats_.pings;
 
-    if (!std::isfinite(t_s) || !truth_is_finite(truth)) {
+    double rel[3] = {0.0, 0.0, 0.0};
+    double range = 0.0;
+    if (!std::isfinite(t_s) || !truth_is_finite(truth) || !geometry(truth, los, rel, &range) ||
+        u_drop < dropout_prob_at(range)) {
         ++stats_.dropouts;
         return false;
     }
-    // Transponder at the {D} origin, seen from the transceiver (at the lever arm l from the CG),
-    // in the body frame: r_b = R_nb^T (0 - (p + R_nb l)) = R_nb^T (-p) - l.
-    const Eigen::Matrix3d Rnb = rot_nb(truth.rpy_rad);
-    const Eigen::Vector3d lever(params_.lever_arm_m[0], params_.lever_arm_m[1], params_.lever_arm_m[2]);
-    const Eigen::Vector3d rel_d(-truth.pos_m[0], -truth.pos_m[1], -truth.pos_m[2]);
-    const Eigen::Vector3d rel_b = Rnb.transpose() * rel_d - lever;
-    const double range = rel_b.norm();
-    if (range < params_.min_range_m || range > params_.max_range_m || u_drop < dropout_prob_at(range)) {
-        ++stats_.dropouts;
-        return false;
-    }
+    const Eigen::Vector3d rel_b(rel[0], rel[1], rel[2]);
     // Tong's per-axis model. The device measures the two-way time of flight t = 2 R / c and, per
     // horizontal array axis i, the phase difference phi_i = 2 pi d cos(theta_i) f / c across its
     // pair; it converts both with its own sound speed c_dev and spacing d_dev:
@@ -206,6 +282,53 @@ bool UsblModel::measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& 
     fix.station_rel_y_m = y_m;
     fix.station_rel_z_m = z_m;
     fix.is_outlier = outlier ? 1 : 0;
+    return true;
+}
+
+bool UsblModel::measure_stonefish(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix,
+                                  const LineOfSight* los) noexcept {
+    // Eight normals per ping, whatever the branch: per horizontal axis the time-of-flight, the
+    // sound-velocity and the phase draws (its code draws each anew for each axis), then the two
+    // ends' depth noise.
+    double n[8];
+    for (double& v : n) {
+        v = rng_.normal();
+    }
+    ++stats_.pings;
+    double rel[3] = {0.0, 0.0, 0.0};
+    double range = 0.0;
+    if (!std::isfinite(t_s) || !truth_is_finite(truth) || !geometry(truth, los, rel, &range)) {
+        ++stats_.dropouts;
+        return false;
+    }
+    // Stonefish's USBLReal::CalcModel, per axis i with theta_i the angle between the line of sight
+    // and the device's axis i, R the true slant range:
+    //   x_i = R cos(theta_i) (1 + a_i) + R (c / f) sigma_phi n_phi,i / (2 pi d),
+    //   a_i = sigma_t n_t,i + sigma_sv n_sv,i - e_d / d        (its code: the figures as fractions)
+    //   a_i = (c / (2 R)) sigma_t n_t,i + sigma_sv n_sv,i / c - e_d / d   (its header's units)
+    const UsblStonefishParams& q = params_.stonefish;
+    const double c = params_.sound_speed_mps;
+    const bool header = q.noise_units == static_cast<int>(StonefishNoiseUnits::Header);
+    const double k_t = header ? c / (2.0 * range) : 1.0;
+    const double k_sv = header ? 1.0 / c : 1.0;
+    const double phase = range * (c / q.carrier_hz) * q.phase_sigma_rad / (2.0 * kPi * q.baseline_m);
+    double xy[2];
+    for (int i = 0; i < 2; ++i) {
+        const double a = k_t * q.tof_sigma * n[3 * i] + k_sv * q.sound_velocity_sigma * n[3 * i + 1] -
+                         q.baseline_error_m / q.baseline_m;
+        xy[i] = rel[i] * (1.0 + a) + phase * n[3 * i + 2];
+    }
+    const double z_m = rel[2] + q.depth_sigma_m * (n[6] - n[7]);
+    const double t_tof = 2.0 * range / c;
+    fix.utime_measured = to_utime(t_s);
+    fix.utime = to_utime(t_s + t_tof);
+    fix.range_m = range;  // its code reports the travelled distance's half, without noise
+    fix.bearing_rad = wrap_pi(std::atan2(xy[1], xy[0]));
+    fix.elevation_rad = std::atan2(z_m, std::hypot(xy[0], xy[1]));
+    fix.station_rel_x_m = xy[0];
+    fix.station_rel_y_m = xy[1];
+    fix.station_rel_z_m = z_m;
+    fix.is_outlier = 0;
     return true;
 }
 
@@ -324,7 +447,7 @@ const SensorOutputs& SensorSuite::step(double t_s, const SensorTruth& truth) {
     }
     if (step_index_ % usbl_period_ == 0) {
         dock::usbl_fix_t fix{};
-        if (usbl_.measure(t_s, truth, fix)) {
+        if (usbl_.measure(t_s, truth, fix, los_)) {
             if (in_flight_count_ < kMaxInFlight) {
                 in_flight_[(in_flight_head_ + in_flight_count_) % kMaxInFlight] = fix;
                 ++in_flight_count_;

@@ -44,12 +44,50 @@ template <class Truth> SensorTruth sensor_truth_of(double time_s, const Truth& t
     return s;
 }
 
-/// Inverted USBL (transceiver on the vehicle, transponder at the {D} origin), modelled per array
-/// axis after Tong et al. 2019 (survey ref. [46]) as Stonefish's realistic USBL does: the station
-/// coordinate along each horizontal array axis is R cos(theta_i), measured through a two-way
-/// time of flight and a phase difference across one baseline, both converted with the device's
-/// sound speed. Numbers and sources: docs/parameters.md; derivation: docs/sensing.md.
+/// Which expression the USBL computes a fix with (UsblParams::model; docs/sensing.md).
+enum class UsblModelKind : int {
+    /// Tong et al. 2019 (survey ref. [46]) per array axis, derived here: a two-way time of flight
+    /// and a phase difference across one baseline, both converted with the device's sound speed
+    /// (one draw per run), the product form exact (the default).
+    Tong = 0,
+    /// The survey's simulator: Stonefish's realistic USBL (Library/src/comms/USBLReal.cpp), per
+    /// axis as its code computes it, x_i = R cos(theta_i) (1 + n_t + n_sv - e_d / d)
+    /// + R (c / f) n_phi / (2 pi d), its noise drawn per fix and axis; no dropouts, no outliers.
+    Stonefish = 1,
+};
+
+/// How the Stonefish model reads its time-of-flight and sound-velocity figures
+/// (UsblStonefishParams::noise_units).
+enum class StonefishNoiseUnits : int {
+    /// As its code adds them: both as fractions of the coordinate (the default).
+    Code = 0,
+    /// As its header documents them: seconds of time of flight (a range error c n_t / 2, the
+    /// fraction c n_t / (2 R)) and m/s of sound velocity (the fraction n_sv / c).
+    Header = 1,
+};
+
+/// The Stonefish model's figures: its documented example (docs/comms.rst of Stonefish, "Realistic
+/// USBL": specs frequency 25000, baseline 0.05; noise time_of_flight 0.00001, sound_velocity 1.0,
+/// phase 0.01, depth 0.1, baseline_error 0.0001).
+struct UsblStonefishParams {
+    double carrier_hz = 25000.0;        ///< carrier frequency f [Hz]
+    double baseline_m = 0.05;           ///< transducer pair spacing d [m]
+    double tof_sigma = 1.0e-5;          ///< time-of-flight figure (its header: s; its code: a fraction)
+    double sound_velocity_sigma = 1.0;  ///< sound-velocity figure s (its header: m/s; its code: a fraction)
+    double phase_sigma_rad = 0.01;      ///< phase noise per axis [rad]
+    double baseline_error_m = 1.0e-4;   ///< pair spacing error e_d [m]
+    double depth_sigma_m = 0.1;         ///< depth noise of each end for the vertical coordinate [m]
+    int noise_units = 0;                ///< StonefishNoiseUnits
+};
+
+/// Inverted USBL (transceiver on the vehicle at the lever arm, transponder on the station), one of
+/// two models (UsblModelKind). Both have the field of view and the line of sight of the
+/// simulator's acoustic devices: a fix exists only when the transponder lies within the
+/// transceiver's elevation limits, the transceiver within the transponder's, and the segment
+/// between them crosses neither the station nor the hull (SensorSuite::set_line_of_sight).
+/// Numbers and sources: docs/parameters.md; derivation: docs/sensing.md.
 struct UsblParams {
+    int model = 0;                               ///< UsblModelKind (0: Tong, the default; 1: Stonefish)
     double rate_hz = 1.0;                        ///< interrogation rate [Hz] (Stonefish example)
     double carrier_hz = 26000.0;                 ///< carrier frequency f [Hz] (centre of the 18-34 kHz band)
     double baseline_m = 1500.0 / 26000.0 / 2.0;  ///< element spacing d of each axis pair [m] (half a wavelength at f)
@@ -61,16 +99,33 @@ struct UsblParams {
     double sound_speed_sigma_mps = 3.0;    ///< per-run error of the device's sound speed [m/s] (assumption)
     double depth_sigma_m = 0.02;           ///< depth noise of each end for the vertical coordinate [m]
     double lever_arm_m[3] = {0.50, 0.0,
-                             -0.16};     ///< transceiver position in the body frame from the CG [m] (assumption)
+                             -0.16};            ///< transceiver position in the body frame from the CG [m] (assumption)
+    double transponder_m[3] = {0.0, 0.0, 0.0};  ///< transponder position in {D} [m] (assumption: the {D} origin)
+    double min_elevation_rad = -90.0 * kPi / 180.0;              ///< lowest elevation of the transponder seen from the
+                                                                 ///< transceiver (body axes, up positive) [rad]
+    double max_elevation_rad = 90.0 * kPi / 180.0;               ///< highest [rad]
+    double transponder_min_elevation_rad = -90.0 * kPi / 180.0;  ///< lowest elevation of the transceiver seen
+                                                                 ///< from the transponder ({D}, up positive) [rad]
+    double transponder_max_elevation_rad = 90.0 * kPi / 180.0;   ///< highest [rad]
+    bool occlusion = false;              ///< no fix when the segment between the ends crosses the station or the hull
     double min_range_m = 0.5;            ///< no fix below this slant range (near field) [m] (assumption)
-    double max_range_m = 1000.0;         ///< no fix beyond this slant range [m] (assumption)
-    double dropout_prob_base = 0.02;     ///< dropout probability at zero range [1] (assumption)
-    double dropout_prob_per_m = 0.0005;  ///< dropout probability added per metre of range [1/m] (assumption)
-    double outlier_prob = 0.0;  ///< probability that a delivered fix is an outlier [1] (0: the survey's model has none)
-    double outlier_range_min_m = 5.0;   ///< outlier range error magnitude, lower bound [m] (assumption)
-    double outlier_range_max_m = 30.0;  ///< outlier range error magnitude, upper bound [m] (assumption)
+    double max_range_m = 1000.0;         ///< no fix beyond this slant range [m] (Stonefish's operating range)
+    double dropout_prob_base = 0.02;     ///< Tong model: dropout probability at zero range [1] (assumption)
+    double dropout_prob_per_m = 0.0005;  ///< Tong model: dropout probability added per metre of range [1/m]
+    double outlier_prob = 0.0;           ///< Tong model: probability that a delivered fix is an outlier [1] (0: none)
+    double outlier_range_min_m = 5.0;    ///< outlier range error magnitude, lower bound [m] (assumption)
+    double outlier_range_max_m = 30.0;   ///< outlier range error magnitude, upper bound [m] (assumption)
     double outlier_bearing_min_rad = 3.0 * kPi / 180.0;   ///< outlier bearing error magnitude, lower bound [rad]
     double outlier_bearing_max_rad = 15.0 * kPi / 180.0;  ///< outlier bearing error magnitude, upper bound [rad]
+    UsblStonefishParams stonefish;                        ///< the Stonefish model's figures
+};
+
+/// The segment test of the line of sight: the world (the plant) answers it (sil/run/plant_side).
+class LineOfSight {
+  public:
+    virtual ~LineOfSight() = default;
+    /// True when the straight segment from a to b ({D}, m) crosses neither the station nor the hull.
+    virtual bool clear(const double a[3], const double b[3]) const = 0;
 };
 
 /// Teledyne WHN 600 DVL (values close to its public simulator settings; docs/parameters.md).
@@ -111,9 +166,11 @@ bool truth_is_finite(const SensorTruth& truth) noexcept;
 
 /// USBL counters (since the last reseed).
 struct UsblStats {
-    std::int64_t pings = 0;     ///< interrogations
-    std::int64_t dropouts = 0;  ///< pings without a fix (drawn dropout, or out of range)
-    std::int64_t outliers = 0;  ///< fixes drawn as outliers
+    std::int64_t pings = 0;        ///< interrogations
+    std::int64_t dropouts = 0;     ///< pings without a fix (drawn dropout, out of range or view, occluded)
+    std::int64_t out_of_view = 0;  ///< of those: an end outside the other's elevation limits
+    std::int64_t occluded = 0;     ///< of those: the segment crosses the station or the hull
+    std::int64_t outliers = 0;     ///< fixes drawn as outliers
 };
 
 /// The USBL alone: one interrogation per measure() call.
@@ -126,9 +183,14 @@ class UsblModel {
     /// Interrogates at t_s. On a fix returns true and writes it: utime_measured = t_s,
     /// utime = t_s + 2 R / c (R the true slant range from the transceiver), station_rel_* the
     /// measured transponder position relative to the transceiver in the body frame. Always
-    /// draws the same number of random values (11). Returns false (no fix) on a dropout, out of
-    /// range, or non-finite truth.
-    bool measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix) noexcept;
+    /// draws the same number of random values per ping for its model (Tong 11, Stonefish 8).
+    /// Returns false (no fix) on a dropout, out of range, out of view, occluded (when `los` is
+    /// given and the occlusion test is on) or for non-finite truth.
+    bool measure(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix,
+                 const LineOfSight* los = nullptr) noexcept;
+    /// True when the transponder lies in the transceiver's elevation limits and the transceiver
+    /// in the transponder's (the field of view of both ends) for this truth.
+    bool in_view(const SensorTruth& truth) const noexcept;
 
     /// Dropout probability at slant range range_m, clamped to [0, 1].
     double dropout_prob_at(double range_m) const noexcept;
@@ -150,6 +212,13 @@ class UsblModel {
     const UsblParams& params() const noexcept { return params_; }
 
   private:
+    bool measure_tong(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix, const LineOfSight* los) noexcept;
+    bool measure_stonefish(double t_s, const SensorTruth& truth, dock::usbl_fix_t& fix,
+                           const LineOfSight* los) noexcept;
+    /// The geometry of a ping: the station seen from the transceiver in the body frame, and
+    /// whether the fix may exist (range, view, line of sight); counts what stops it.
+    bool geometry(const SensorTruth& truth, const LineOfSight* los, double rel_b[3], double* range) noexcept;
+
     UsblParams params_;
     Rng rng_;
     UsblStats stats_;
@@ -207,6 +276,8 @@ class SensorSuite {
 
     /// Back to step 0 with a new seed; drops USBL fixes still in flight.
     void reset(std::uint64_t run_seed) noexcept;
+    /// The line-of-sight test of the USBL (nullptr: none, every segment clear). Not owned.
+    void set_line_of_sight(const LineOfSight* los) noexcept { los_ = los; }
 
     /// One fixed step at t_s (expected k * dt_s on the k-th call since reset). Interrogates /
     /// samples the sensors due at this step and delivers the USBL fix whose travel time has
@@ -239,6 +310,7 @@ class SensorSuite {
     std::size_t in_flight_head_ = 0;
     std::size_t in_flight_count_ = 0;
     std::int64_t overflow_ = 0;
+    const LineOfSight* los_ = nullptr;
     SensorOutputs out_;
 };
 

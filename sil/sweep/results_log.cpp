@@ -13,8 +13,9 @@
 #include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
 #include "sil/run/run_spec_check.hpp"
+#include "sil/run/settings.hpp"
+#include "sil/sensing/sensing_settings.hpp"
 #include "sil/sweep/sweep_dir.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace sil {
@@ -22,6 +23,9 @@ namespace sil {
 const char* const kResultsChannel = "RUN_RESULT";
 
 namespace {
+
+// The setting that gives the laws the truth at Levels 2/3 (sil/sensing/sensing_settings.hpp).
+constexpr const char* kTruthInformationSetting = "navigation.information=truth";
 
 using namespace results_log;
 
@@ -154,9 +158,11 @@ std::string check_result_fields(const dock::run_result_t& r) {
         r.station_estimate != "filtered") {
         return "station estimate '" + printable(r.station_estimate) + "' is not truth, fixes, fixes-gated or filtered";
     }
-    if ((r.level == 1) != (r.station_estimate == "truth")) {
+    // truth at Level 1, and at Levels 2/3 only with the navigation's truth as information
+    const bool truth_setting = r.law_settings.find(kTruthInformationSetting) != std::string::npos;
+    if ((r.level == 1 || truth_setting) != (r.station_estimate == "truth")) {
         return "station estimate '" + printable(r.station_estimate) + "' at level " + std::to_string(r.level) +
-               " (truth at level 1 only)";
+               " (truth at level 1 only, or with " + kTruthInformationSetting + ")";
     }
     return "";
 }
@@ -180,12 +186,15 @@ std::string check_result_against(const dock::run_result_t& r, const WorkList& wo
         return "run " + to_string(key) + " started at " + format_number(r.start_x_m) + "," +
                format_number(r.start_y_m) + ", not at the manifest's start";
     }
-    const std::string estimate = l1 ? std::string("truth") : q.station_estimate;
+    const RunSpec spec = make_run_spec(q, w);
+    const bool truth =
+        l1 || sensing_config(spec.law_settings).information == static_cast<int>(NavigationInformation::Truth);
+    const std::string estimate = truth ? std::string("truth") : q.station_estimate;
     if (r.station_estimate != estimate) {
         return "run " + to_string(key) + " has station estimate '" + printable(r.station_estimate) +
                "', the manifest '" + estimate + "'";
     }
-    const std::string settings = law_settings_text(make_run_spec(q, w).law_settings);
+    const std::string settings = settings_text(spec.law_settings);
     if (r.law_settings != settings) {
         return "run " + to_string(key) + " has law settings '" + printable(r.law_settings) + "', the manifest '" +
                settings + "'";

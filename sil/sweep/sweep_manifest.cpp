@@ -7,8 +7,8 @@
 
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sweep/results_log.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 #ifndef SIL_SWEEP_VERSION
@@ -85,8 +85,8 @@ std::string list_text(const std::vector<int>& v) {
 
 std::vector<std::string> settings_list(const SweepRequest& r) {
     std::vector<std::string> out;
-    for (const LawSetting& s : r.law_settings)
-        out.push_back(law_setting_text(s));
+    for (const Setting& s : r.law_settings)
+        out.push_back(setting_text(s));
     return out;
 }
 
@@ -202,7 +202,7 @@ SweepRequest parse_manifest(const std::string& text) {
         settings.push_back(v.get<std::string>());
     }
     try {
-        r.law_settings = parse_law_settings_list(settings);
+        r.law_settings = parse_settings_list(settings);
     } catch (const std::invalid_argument& e) {
         fail(std::string("\"law_settings\": ") + e.what());
     }
@@ -266,7 +266,7 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         };
         d.push_back("start: manifest " + pose(a) + ", request " + pose(b));
     }
-    const std::string sa = law_settings_text(a.law_settings), sb = law_settings_text(b.law_settings);
+    const std::string sa = settings_text(a.law_settings), sb = settings_text(b.law_settings);
     if (sa != sb) d.push_back("law settings: manifest '" + sa + "', request '" + sb + "'");
     if (a.station_estimate != b.station_estimate) {
         d.push_back("station estimate: manifest " + a.station_estimate + ", request " + b.station_estimate);

@@ -10,6 +10,7 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/run_spec_check.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace sil {
@@ -183,9 +184,10 @@ void validate_request(const SweepRequest& r) {
                                     " runs; a sweep holds at most " + std::to_string(kMaxRunCount) +
                                     " (split it over several --out directories)");
     }
-    for (const LawSetting& s : r.law_settings) {
-        if (std::find(r.method_ids.begin(), r.method_ids.end(), s.method_id) == r.method_ids.end()) {
-            throw std::invalid_argument("a law setting of method " + method_name(s.method_id) +
+    for (const Setting& s : r.law_settings) {
+        if (is_law_table(s.table_id) &&
+            std::find(r.method_ids.begin(), r.method_ids.end(), s.table_id) == r.method_ids.end()) {
+            throw std::invalid_argument("a law setting of method " + method_name(s.table_id) +
                                         ", which is not in the request");
         }
     }
@@ -262,8 +264,8 @@ RunSpec make_run_spec(const SweepRequest& request, const WorkItem& item) {
     s.start_x_m = request.start_x_m;
     s.start_y_m = request.start_y_m;
     s.start_heading_rad = request.start_heading_rad;
-    for (const LawSetting& l : request.law_settings) {
-        if (l.method_id == item.key.method_id) s.law_settings.push_back(l);
+    for (const Setting& l : request.law_settings) {  // this law's rows, and every bench table's
+        if (!is_law_table(l.table_id) || l.table_id == item.key.method_id) s.law_settings.push_back(l);
     }
     s.station_estimate = request.station_estimate;
     return s;

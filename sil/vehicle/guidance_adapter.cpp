@@ -106,8 +106,10 @@ GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl)
         // The touchdown law plans its final alignment with the vehicle's yaw-rate limit.
         impl_->params.u.touchdown.yaw_rate_max_radps = static_cast<float>(config.yaw_rate_max_radps);
     }
-    for (const LawSetting& s : config.law_settings) {  // --set, after the defaults
-        if (st == DOCK_OK && s.method_id == config.method_id) st = dock_law_param_set(&impl_->params, s.index, s.value);
+    for (const Setting& s : config.law_settings) {  // --set of this law's table, after the defaults
+        if (st == DOCK_OK && s.table_id == config.method_id) {
+            st = dock_law_param_set(&impl_->params, s.index, static_cast<float>(s.value));
+        }
     }
     if (st == DOCK_OK) {
         st = dock_law_init(&impl_->state, &impl_->params);

@@ -6,10 +6,12 @@
 namespace sil {
 
 VehicleSide::VehicleSide(Bus& bus, int level, const NavPrior& prior, StationEstimate station_estimate,
-                         const GuidanceConfig& guidance, const LowLevelControlParams& control, bool logging)
-    : bus_(bus), logging_(logging), guidance_(guidance), control_(control) {
-    nav_.reset(level, prior, station_estimate);
-    if (level == 1) {
+                         const GuidanceConfig& guidance, const LowLevelControlParams& control, bool logging,
+                         const NavigationParams& navigation, bool truth_information)
+    : bus_(bus), logging_(logging), nav_(navigation), guidance_(guidance), control_(control) {
+    // The truth as information: the navigation's Level 1 pass-through, whatever the run's level.
+    nav_.reset(truth_information ? 1 : level, prior, station_estimate);
+    if (level == 1 || truth_information) {
         bus_.subscribe(channel::kPlantTruth, &VehicleSide::on_truth, this);
         bus_.listen(channel::kPlantTruth);
     } else {

@@ -26,11 +26,13 @@ namespace sil {
 
 class VehicleSide {
   public:
-    /// Builds the navigation (reset at `level` from `prior`, with the Level 2/3 station-estimate
-    /// mode), the law and the controller, and
-    /// subscribes its inputs on the bus. `logging`: also publish NAV_ESTIMATE / GUIDANCE_REF.
+    /// Builds the navigation (with `navigation`'s parameters, reset at `level` from `prior`, with
+    /// the Level 2/3 station-estimate mode), the law and the controller, and subscribes its inputs
+    /// on the bus. `logging`: also publish NAV_ESTIMATE / GUIDANCE_REF. `truth_information`: at
+    /// Levels 2/3 the navigation passes PLANT_TRUTH through as at Level 1 (navigation.information).
     VehicleSide(Bus& bus, int level, const NavPrior& prior, StationEstimate station_estimate,
-                const GuidanceConfig& guidance, const LowLevelControlParams& control, bool logging);
+                const GuidanceConfig& guidance, const LowLevelControlParams& control, bool logging,
+                const NavigationParams& navigation = default_navigation_params(), bool truth_information = false);
     VehicleSide(const VehicleSide&) = delete;
     VehicleSide& operator=(const VehicleSide&) = delete;
 

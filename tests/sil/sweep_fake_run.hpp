@@ -16,8 +16,9 @@
 
 #include "sil/run/outcome.hpp"
 #include "sil/run/run.hpp"
+#include "sil/run/settings.hpp"
+#include "sil/sensing/sensing_settings.hpp"
 #include "sil/sweep/sweep_request.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace sweep_test {
@@ -59,8 +60,11 @@ inline dock::run_result_t fake_run(const sil::RunSpec& s) {
     r.start_x_m = s.start_x_m;
     r.start_y_m = s.start_y_m;
     r.start_heading_rad = s.start_heading_rad;
-    r.law_settings = sil::law_settings_text(s.law_settings);
-    r.station_estimate = s.level == 1 ? "truth" : s.station_estimate;
+    r.law_settings = sil::settings_text(s.law_settings);
+    r.station_estimate = (s.level == 1 || sil::sensing_config(s.law_settings).information ==
+                                              static_cast<int>(sil::NavigationInformation::Truth))
+                             ? "truth"
+                             : s.station_estimate;
     int outcome = ((h >> 8) % 10u) < 6u ? 0 : 1 + static_cast<int>((h >> 16) % 4u);
     r.outcome = static_cast<int8_t>(outcome);
     r.outcome_name = sil::kOutcomeNames[outcome];

@@ -62,11 +62,11 @@ START_TEST(test_usage_errors) {
         {"--method pgcc stray", "The following argument was not expected: stray"},
         {"--method pgcc --log", "--log: 1 required PATH missing"},
         {"--method pgcc --station-estimate gps", "--station-estimate: gps not in {fixes,fixes-gated,filtered}"},
-        {"--list-params nope", "--list-params: unknown method 'nope'"},
-        {"--method pgcc --set pgcc", "--set: 'pgcc' is not METHOD.PARAM=VALUE"},
+        {"--list-params nope", "--list-params: unknown method or table 'nope' (methods: pure-pursuit"},
+        {"--method pgcc --set pgcc", "--set: 'pgcc' is not TABLE.PARAM=VALUE"},
         {"--method pure-pursuit --set pure-pursuit.nope=1",
          "method pure-pursuit has no parameter 'nope' (parameters: lookahead_m)"},
-        {"--method pure-pursuit --set nope.lookahead_m=1", "--set: unknown method 'nope'"},
+        {"--method pure-pursuit --set nope.lookahead_m=1", "--set: unknown method or table 'nope'"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=nan",
          "lookahead_m=nan: not a valid value; lookahead_m (range 0 (exclusive) .. 1e+05 m, default 5.5)"},
         {"--method pure-pursuit --set pure-pursuit.lookahead_m=inf", "lookahead_m=inf: not a valid value"},
@@ -80,6 +80,18 @@ START_TEST(test_usage_errors) {
          "--set pgcc.lookahead_m=3: not a parameter of --method pure-pursuit"},
         {"--method sliding-path --set sliding-path.srg_enter_half_width_m=0.9",
          "the settings of sliding-path (sliding-path.srg_enter_half_width_m=0.9) break a rule between its parameters"},
+        // the sensors', navigation's and station's rows: the same parser and messages
+        {"--method pgcc --set usbl.phase_sigma_rad=-0.1",
+         "usbl.phase_sigma_rad=-0.1: outside the allowed range; phase_sigma_rad (range 0 .. 3.141592653589793 rad, "
+         "default 0.002221441469079183)"},
+        {"--method pgcc --set usbl.phase_sigma_rad=x", "usbl.phase_sigma_rad=x: not a valid value"},
+        {"--method pgcc --set usbl.model=gps", "usbl.model=gps: not a valid value; model (one of tong, stonefish"},
+        {"--method pgcc --set usbl.nope=1", "table usbl has no parameter 'nope' (parameters: model carrier_hz"},
+        {"--method pgcc --set dvl.bottom_sigma_mps=nan", "dvl.bottom_sigma_mps=nan: not a valid value"},
+        {"--method pgcc --set navigation.information=both", "not a valid value; information (one of estimate, truth"},
+        {"--method pgcc --set station.mouth_radius_m=0.1", "station.mouth_radius_m=0.1: outside the allowed range"},
+        {"--method pgcc --set usbl.min_elevation_rad=0.5 --set usbl.max_elevation_rad=0.2",
+         "the settings of usbl: sensor parameters: usbl.min_elevation_rad <= usbl.max_elevation_rad"},
     };
     for (const auto& c : cases) {
         const Result r = run(c.args);
@@ -132,7 +144,7 @@ START_TEST(test_help_and_run) {
     Result r = run("--help");
     ck_assert_int_eq(r.code, 0);
     ck_assert(contains(r.output, "Usage: dock-sim [OPTIONS]"));
-    ck_assert(contains(r.output, "--list-params METHOD"));
+    ck_assert(contains(r.output, "--list-params TABLE"));
     ck_assert(contains(r.output, "--zero-wall-time"));
     // a short, straight Level 1 run: docks; the summary line carries the identity and outcome
     r = run("--method=cross-track --level 1 --current 0,0 --trial 2 --start -20,0,0 --zero-wall-time");
@@ -152,9 +164,35 @@ START_TEST(test_help_and_run) {
     r = run("--list-params pure-pursuit");
     ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
     ck_assert_msg(
-        contains(r.output, "lookahead_m                  m        0 (exclusive) .. 1e+05          default 5.5"), "%s",
-        r.output.c_str());
+        contains(r.output, "lookahead_m                    m         0 (exclusive) .. 1e+05          default 5.5"),
+        "%s", r.output.c_str());
     ck_assert(contains(r.output, "dt_s"));
+    // ... and of the bench's tables, with each row's source (sil/sensing/sensing_settings.cpp)
+    r = run("--list-params usbl");
+    ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert_msg(contains(r.output,
+                           "  phase_sigma_rad                rad       0 .. 3.141592653589793          default "
+                           "0.002221441469079183\n      source: derived from [E]"),
+                  "%s", r.output.c_str());
+    ck_assert(contains(r.output, "  model                          choice    tong|stonefish"));
+    for (const char* t : {"dvl", "ahrs", "depth", "navigation", "station"}) {
+        r = run(std::string("--list-params ") + t);
+        ck_assert_msg(r.code == 0 && contains(r.output, std::string(t) + " parameters (--set " + t + ".NAME=VALUE)"),
+                      "%s: exit %d: %s", t, r.code, r.output.c_str());
+    }
+    // a bad sensor value writes nothing: no log
+    const std::string log = "/tmp/dock_sim_cli_set_" + std::to_string(getpid()) + ".lcmlog";
+    r = run("--method pgcc --level 2 --set usbl.tof_sigma_s=1 --log " + log);
+    ck_assert_msg(r.code == 2 && contains(r.output, "usbl.tof_sigma_s=1: outside the allowed range"), "exit %d: %s",
+                  r.code, r.output.c_str());
+    ck_assert_msg(access(log.c_str(), F_OK) != 0, "a log was created for a refused setting");
+    // a sensor setting changes a Level 2 run (and is recorded), not a Level 1 run's path
+    const Result l2 = run("--method cross-track --level 2 --current 0.2,0.2 --start -30,0,0 --zero-wall-time");
+    const Result l2set = run("--method cross-track --level 2 --current 0.2,0.2 --start -30,0,0 --zero-wall-time "
+                             "--set usbl.phase_sigma_rad=0.2");
+    ck_assert_int_eq(l2set.code, 0);
+    ck_assert_msg(contains(l2set.output, "\nlaw_settings=usbl.phase_sigma_rad=0.2\n"), "%s", l2set.output.c_str());
+    ck_assert(l2.output != l2set.output);
     // --set changes the run: the same start with a 20 m lookahead crosses elsewhere; a setting equal
     // to the default changes nothing
     const Result base = run("--method pure-pursuit --current 0.2,0.2 --start -30,0,0 --zero-wall-time");

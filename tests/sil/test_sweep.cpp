@@ -26,12 +26,12 @@
 #include <nlohmann/json.hpp>
 
 #include "sil/run/run_spec_check.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sweep/results_log.hpp"
 #include "sil/sweep/sweep_dir.hpp"
 #include "sil/sweep/sweep_engine.hpp"
 #include "sil/sweep/sweep_manifest.hpp"
 #include "sil/sweep/sweep_request.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 #include "sweep_cli.hpp"
 #include "sweep_fake_run.hpp"
@@ -644,32 +644,32 @@ END_TEST
 START_TEST(test_law_settings) {
     // through libdock's tables (docs/parameters.md): pure-pursuit's lookahead_m (row 1, default
     // 5.5 m); sliding-path's lookahead_m (row 1) comes before its sigma (row 2)
-    const sil::LawSetting a = sil::parse_law_setting("pure-pursuit.lookahead_m=20");
-    ck_assert_int_eq(a.method_id, 1);
+    const sil::Setting a = sil::parse_setting("pure-pursuit.lookahead_m=20");
+    ck_assert_int_eq(a.table_id, 1);
     ck_assert_int_eq(a.index, 1);
-    ck_assert(a.value == 20.0f);
-    ck_assert_text(sil::law_setting_text(a), "pure-pursuit.lookahead_m=20");
+    ck_assert(a.value == 20.0);
+    ck_assert_text(sil::setting_text(a), "pure-pursuit.lookahead_m=20");
     // normalised: the last setting of a parameter wins, defaults dropped, method then table order
-    std::vector<sil::LawSetting> in = {
-        sil::parse_law_setting("sliding-path.sigma=0.25"), sil::parse_law_setting("pure-pursuit.lookahead_m=3"),
-        sil::parse_law_setting("sliding-path.lookahead_m=7.5"), sil::parse_law_setting("pure-pursuit.lookahead_m=20"),
-        sil::parse_law_setting("sliding-path.srg_max_ratio=0.5")};  // its default
-    const std::vector<sil::LawSetting> n = sil::normalise_law_settings(in);
-    ck_assert_text(sil::law_settings_text(n),
+    std::vector<sil::Setting> in = {
+        sil::parse_setting("sliding-path.sigma=0.25"), sil::parse_setting("pure-pursuit.lookahead_m=3"),
+        sil::parse_setting("sliding-path.lookahead_m=7.5"), sil::parse_setting("pure-pursuit.lookahead_m=20"),
+        sil::parse_setting("sliding-path.srg_max_ratio=0.5")};  // its default
+    const std::vector<sil::Setting> n = sil::normalise_settings(in);
+    ck_assert_text(sil::settings_text(n),
                    "pure-pursuit.lookahead_m=20;sliding-path.lookahead_m=7.5;sliding-path.sigma=0.25");
     // values print so that they parse back to the same float: 0.1f is 0.100000001490116...
-    const sil::LawSetting f = sil::parse_law_setting("sliding-path.sigma=0.1");
-    ck_assert_text(sil::law_setting_text(f), "sliding-path.sigma=0.1");
-    ck_assert(sil::parse_law_setting(sil::law_setting_text(f)).value == f.value);
+    const sil::Setting f = sil::parse_setting("sliding-path.sigma=0.1");
+    ck_assert_text(sil::setting_text(f), "sliding-path.sigma=0.1");
+    ck_assert(sil::parse_setting(sil::setting_text(f)).value == f.value);
     // the manifest keeps the list; a resume with other settings is another sweep
     SweepRequest r = small_request();
     r.method_ids = {1, 7};
     r.law_settings = n;
     SweepRequest back = sil::parse_manifest(sil::manifest_json(r));
-    ck_assert_text(sil::law_settings_text(back.law_settings), sil::law_settings_text(n).c_str());
+    ck_assert_text(sil::settings_text(back.law_settings), sil::settings_text(n).c_str());
     ck_assert(sil::manifest_json(r).find("\"pure-pursuit.lookahead_m=20\",") != std::string::npos);
     SweepRequest other = r;
-    other.law_settings = {sil::parse_law_setting("pure-pursuit.lookahead_m=21")};
+    other.law_settings = {sil::parse_setting("pure-pursuit.lookahead_m=21")};
     std::vector<std::string> d = sil::request_differences(r, other);
     ck_assert_int_eq(d.size(), 1);
     ck_assert_text(d[0], "law settings: manifest 'pure-pursuit.lookahead_m=20;sliding-path.lookahead_m=7.5;"
@@ -710,6 +710,78 @@ START_TEST(test_law_settings) {
         threw = true;
     }
     ck_assert(threw);
+}
+END_TEST
+
+START_TEST(test_bench_settings) {
+    // The sensors', navigation's and station's rows go through the same table format and parser
+    // (sil/run/settings.hpp): after the laws in the normalised list, to every run of the request.
+    const std::vector<sil::Setting> n = sil::normalise_settings(
+        {sil::parse_setting("usbl.phase_sigma_rad=0.004"), sil::parse_setting("pure-pursuit.lookahead_m=20"),
+         sil::parse_setting("usbl.model=stonefish"), sil::parse_setting("station.mouth_radius_m=0.6"),
+         sil::parse_setting("dvl.bottom_sigma_mps=0.003")});  // the DVL's default: dropped
+    ck_assert_text(sil::settings_text(n), "pure-pursuit.lookahead_m=20;usbl.model=stonefish;usbl.phase_sigma_rad=0.004;"
+                                          "station.mouth_radius_m=0.6");
+    ck_assert(n[2].value == 0.004);  // a double row keeps the double
+    SweepRequest r = small_request();
+    r.method_ids = {1, 3};
+    r.law_settings = n;
+    const SweepRequest back = sil::parse_manifest(sil::manifest_json(r));
+    ck_assert_text(sil::settings_text(back.law_settings), sil::settings_text(n).c_str());
+    TmpDir tmp;
+    sil::SweepSummary s = sil::run_sweep(r, quiet_options(tmp.sub("s")), fake_run);
+    ck_assert_int_eq(s.executed, 72);
+    for (const LogEvent& e : read_with_lcm(tmp.sub("s") + "/results.lcmlog")) {
+        const char* want = e.result.method_id == 1
+                               ? "pure-pursuit.lookahead_m=20;usbl.model=stonefish;usbl.phase_sigma_rad=0.004;"
+                                 "station.mouth_radius_m=0.6"
+                               : "usbl.model=stonefish;usbl.phase_sigma_rad=0.004;station.mouth_radius_m=0.6";
+        ck_assert_text(e.result.law_settings, want);
+    }
+    // a resume with another sensor value is another sweep: refused, nothing written
+    SweepRequest other = r;
+    other.law_settings = sil::normalise_settings(
+        {sil::parse_setting("pure-pursuit.lookahead_m=20"), sil::parse_setting("usbl.model=stonefish"),
+         sil::parse_setting("usbl.phase_sigma_rad=0.005"), sil::parse_setting("station.mouth_radius_m=0.6")});
+    const std::uintmax_t size_before = std::filesystem::file_size(tmp.sub("s") + "/results.lcmlog");
+    bool mismatch = false;
+    try {
+        sil::run_sweep(other, quiet_options(tmp.sub("s")), fake_run);
+    } catch (const sil::ManifestMismatch& e) {
+        mismatch = std::string(e.what()).find("usbl.phase_sigma_rad=0.004") != std::string::npos;
+    }
+    ck_assert(mismatch);
+    ck_assert(std::filesystem::file_size(tmp.sub("s") + "/results.lcmlog") == size_before);
+    // bad values: named, with the row's range
+    const struct {
+        const char* text;
+        const char* says;
+    } bad[] = {
+        {"usbl.phase_sigma_rad=-1", "usbl.phase_sigma_rad=-1: outside the allowed range; phase_sigma_rad (range 0 .."},
+        {"usbl.phase_sigma_rad=abc", "not a valid value"},
+        {"usbl.model=magic", "not a valid value; model (one of tong, stonefish"},
+        {"usbl.nope=1", "table usbl has no parameter 'nope'"},
+        {"sonar.range_m=3", "unknown method or table 'sonar'"},
+        {"navigation.information=2", "not a valid value"},
+    };
+    for (const auto& b : bad) {
+        bool threw = false;
+        try {
+            (void)sil::parse_setting(b.text);
+        } catch (const std::invalid_argument& e) {
+            threw = std::string(e.what()).find(b.says) != std::string::npos;
+        }
+        ck_assert_msg(threw, "%s", b.text);
+    }
+    // a combination the model refuses is refused as a whole
+    bool refused = false;
+    try {
+        (void)sil::normalise_settings(
+            {sil::parse_setting("usbl.min_range_m=600"), sil::parse_setting("usbl.max_range_m=500")});
+    } catch (const std::invalid_argument& e) {
+        refused = std::string(e.what()).find("the settings of usbl") != std::string::npos;
+    }
+    ck_assert(refused);
 }
 END_TEST
 
@@ -1338,6 +1410,10 @@ START_TEST(test_cli_errors) {
     ck_assert_int_eq(
         run_cli({"--out", dir, "--trials", "1", "--methods", "pgcc", "--set", "pure-pursuit.lookahead_m=8"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--station-estimate", "gps"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.phase_sigma_rad=-1"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.model=3"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "navigation.nope=1"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.min_range_m=2000"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--full", "--station-estimate", "filtered"}), 2);
     // Defect 8: a request over the run-count cap is a usage error before anything is allocated
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1000000"}), 2);
@@ -1406,6 +1482,7 @@ static Suite* sweep_suite() {
         {"manifest_deep_nesting", test_manifest_deep_nesting},
         {"manifest_mismatch_error", test_manifest_mismatch_error},
         {"law_settings", test_law_settings},
+        {"bench_settings", test_bench_settings},
         {"full_sweep_and_rerun", test_full_sweep_and_rerun},
         {"jobs_give_same_results", test_jobs_give_same_results},
         {"stop_and_resume", test_stop_and_resume},

@@ -269,7 +269,10 @@ _MOUTH_FIELDS = [n for n in _RR.__slots__ if n.startswith("mouth_") and n != "mo
 _THROAT_FIELDS = [n for n in _RR.__slots__ if n.startswith("throat_") and n != "throat_crossed"]
 _METHOD_NAMES = METHOD_NAMES  # libdock's table (constants.py, checked against dock_law.h by a test)
 _OUTCOME_NAMES = tuple(OUTCOME_NAMES[k] for k in sorted(OUTCOME_NAMES))  # sil/outcome.hpp, checked by a test
+_METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 _STATION_ESTIMATES = ("truth", "fixes", "fixes-gated", "filtered")
+# The setting that gives the laws the truth at Levels 2/3 (sil/sensing/sensing_settings.hpp).
+TRUTH_INFORMATION_SETTING = "navigation.information=truth"
 MAX_SIM_TIME_S = 36000.0     # sil::run_caps::kMaxSimTimeS
 MAX_DOCK_SPEED_MPS = 1.5     # sil::run_caps::kMaxDockSpeedMps
 MAX_START_M = 5000.0 + 0.5   # 5 km box plus the Level 1 start perturbation
@@ -328,8 +331,9 @@ def check_result_fields(r) -> str:
         return "negative wall time"
     if r.station_estimate not in _STATION_ESTIMATES:
         return f"station estimate '{r.station_estimate}' is not truth, fixes, fixes-gated or filtered"
-    if (r.level == 1) != (r.station_estimate == "truth"):
-        return f"station estimate '{r.station_estimate}' at level {r.level} (truth at level 1 only)"
+    if (r.level == 1 or TRUTH_INFORMATION_SETTING in r.law_settings) != (r.station_estimate == "truth"):
+        return (f"station estimate '{r.station_estimate}' at level {r.level} (truth at level 1 only, or with "
+                f"{TRUTH_INFORMATION_SETTING})")
     return ""
 
 
@@ -354,11 +358,15 @@ def check_result_against(r, manifest) -> str:
     if not (abs(r.start_x_m - st["x_m"]) <= dp and abs(r.start_y_m - st["y_m"]) <= dp
             and abs(_wrap_pi(r.start_heading_rad - st["heading_rad"])) <= dh):
         return f"run {key} started at {r.start_x_m!r},{r.start_y_m!r}, not at the manifest's start"
-    estimate = "truth" if r.level == 1 else manifest["station_estimate"]
+    truth = r.level == 1 or TRUTH_INFORMATION_SETTING in manifest["law_settings"]
+    estimate = "truth" if truth else manifest["station_estimate"]
     if r.station_estimate != estimate:
         return f"run {key} has station estimate '{r.station_estimate}', the manifest '{estimate}'"
+    # a run carries its own method's rows and every row of the bench's tables (sensors, navigation,
+    # station), in the manifest's order (sil::make_run_spec)
     prefix = _METHOD_NAMES[r.method_id] + "."
-    settings = ";".join(s for s in manifest["law_settings"] if s.startswith(prefix))
+    settings = ";".join(s for s in manifest["law_settings"]
+                        if s.startswith(prefix) or s.split(".", 1)[0] not in _METHOD_IDS)
     if r.law_settings != settings:
         return f"run {key} has law settings '{r.law_settings}', the manifest '{settings}'"
     return ""
