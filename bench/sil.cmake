@@ -10,6 +10,12 @@ if(TARGET sil_core)
   target_link_libraries(bench_rim_hit PRIVATE sil_core)
   target_compile_features(bench_rim_hit PRIVATE cxx_std_17)
   target_compile_options(bench_rim_hit PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # bench_usbl_fix_rate: the USBL's fix rate against distance on a straight approach, per choice
+  # of field of view, line of sight and transponder mount (docs/sensing.md).
+  add_executable(bench_usbl_fix_rate "${CMAKE_CURRENT_LIST_DIR}/usbl_fix_rate.cpp")
+  target_link_libraries(bench_usbl_fix_rate PRIVATE sil_core)
+  target_compile_features(bench_usbl_fix_rate PRIVATE cxx_std_17)
+  target_compile_options(bench_usbl_fix_rate PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()
 
 # bench_pil: the processor-in-the-loop figures (firmware memory, target facts and libm, every law's

@@ -101,13 +101,13 @@ struct UsblParams {
     double lever_arm_m[3] = {0.50, 0.0,
                              -0.16};            ///< transceiver position in the body frame from the CG [m] (assumption)
     double transponder_m[3] = {0.0, 0.0, 0.0};  ///< transponder position in {D} [m] (assumption: the {D} origin)
-    double min_elevation_rad = -90.0 * kPi / 180.0;              ///< lowest elevation of the transponder seen from the
+    double min_elevation_rad = -20.0 * kPi / 180.0;              ///< lowest elevation of the transponder seen from the
                                                                  ///< transceiver (body axes, up positive) [rad]
     double max_elevation_rad = 90.0 * kPi / 180.0;               ///< highest [rad]
-    double transponder_min_elevation_rad = -90.0 * kPi / 180.0;  ///< lowest elevation of the transceiver seen
+    double transponder_min_elevation_rad = -20.0 * kPi / 180.0;  ///< lowest elevation of the transceiver seen
                                                                  ///< from the transponder ({D}, up positive) [rad]
     double transponder_max_elevation_rad = 90.0 * kPi / 180.0;   ///< highest [rad]
-    bool occlusion = false;              ///< no fix when the segment between the ends crosses the station or the hull
+    bool occlusion = true;               ///< no fix when the segment between the ends crosses the station or the hull
     double min_range_m = 0.5;            ///< no fix below this slant range (near field) [m] (assumption)
     double max_range_m = 1000.0;         ///< no fix beyond this slant range [m] (Stonefish's operating range)
     double dropout_prob_base = 0.02;     ///< Tong model: dropout probability at zero range [1] (assumption)
