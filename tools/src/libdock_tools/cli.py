@@ -102,7 +102,11 @@ def cmd_definitions(args):
 
 
 def cmd_report(args):
-    from . import report
+    from . import report, sensitivity
+    if sensitivity.is_study(args.sweep_dir):  # a sensitivity study: its tables and figures
+        path = sensitivity.write_report(args.sweep_dir, _out(args, "report"), args.reading)
+        print(f"report: {os.path.abspath(path)}")
+        return 0
     sw, s = _summary(args)
     path = report.write_report(sw, s, _out(args, "report"), _all_readings(sw, s))
     print(f"report: {os.path.abspath(path)}")
@@ -136,6 +140,11 @@ def cmd_sweep(args):
     return dask_sweep.main(args, args.sweep_args)
 
 
+def cmd_sensitivity(args):
+    from . import sensitivity
+    return sensitivity.run(args)
+
+
 class _SweepHelp(argparse.Action):
     """-h / --help of `sweep`: its own options, then dock-sweep's (from the same C++ code)."""
 
@@ -155,7 +164,6 @@ class _SweepHelp(argparse.Action):
 
 
 def _sweep_parser(sub):
-    from . import dask_sweep as ds
     desc = ("run (or resume) dock-sweep's sweep on a Dask cluster: the same request options and results "
             "directory as dock-sweep (either program resumes the other's); docs/distributed.md. Exit codes: "
             "dock-sweep's (0 done, 1 run error / interrupted, 2 usage, 3 directory refused or I/O), 4 the "
@@ -165,6 +173,14 @@ def _sweep_parser(sub):
                         usage="dock-tools sweep [--scheduler local|tcp://HOST:PORT] [driver options] --out DIR "
                               "[dock-sweep options]")
     sp.add_argument("-h", "--help", action=_SweepHelp, help="show this help and dock-sweep's options, then exit")
+    _driver_options(sp)
+    sp.set_defaults(func=cmd_sweep, sweep_args=[])
+    return sp
+
+
+def _driver_options(sp):
+    """The Dask driver's own options (dock-tools sweep and sensitivity)."""
+    from . import dask_sweep as ds
     sp.add_argument("--scheduler", default="local", metavar="local|tcp://HOST:PORT",
                     help="'local' (default): a cluster on 127.0.0.1 with one single-threaded worker process per "
                          "core (--jobs N sets the count); or the address of a running scheduler")
@@ -182,7 +198,26 @@ def _sweep_parser(sub):
                          "127.0.0.1:8787 when no address is given)")
     sp.add_argument("--dask-logs", action="store_true",
                     help="let Dask's own warnings and errors through (default: the driver's messages only)")
-    sp.set_defaults(func=cmd_sweep, sweep_args=[])
+
+
+def _sensitivity_parser(sub):
+    desc = ("run (or resume) the sensitivity study: each error source alone at x0, x3, x10 of its default, "
+            "the assumptions at x0.5 and x2, 'all off' and 'truth', one dock-sweep sweep per row and level in "
+            "OUT/L<level>/<row>/ (resumable; docs/fidelity.md), then its tables and figures; `dock-tools "
+            "report OUT` shows them. Exit codes as dock-tools sweep.")
+    sp = sub.add_parser("sensitivity", help="what each error source does to each law (a study of sweeps)",
+                        description=desc)
+    sp.add_argument("--out", required=True, metavar="DIR", help="the study's directory (created when missing)")
+    sp.add_argument("--levels", default="2,3", metavar="LIST", help="levels of the study (default 2,3)")
+    sp.add_argument("--rows", default="all", metavar="NAMES", help="comma-separated row names (default all; "
+                    "--list shows them)")
+    sp.add_argument("--trials", type=int, default=1, metavar="N", help="trials per current (default 1)")
+    sp.add_argument("--grid", default="protocol", metavar="SPEC", help="dock-sweep's --grid (default protocol)")
+    sp.add_argument("--jobs", type=int, metavar="N", help="local worker processes (default: the cores)")
+    sp.add_argument("--list", action="store_true", help="print the rows and their settings, then exit")
+    sp.add_argument("--quiet", action="store_true", help="no line per row")
+    _driver_options(sp)
+    sp.set_defaults(func=cmd_sensitivity)
     return sp
 
 
@@ -237,6 +272,7 @@ def build_parser():
     sp.add_argument("--check", action="store_true", help="exit 1 when the 10 s goal is missed")
     sp.set_defaults(func=cmd_bench)
     _sweep_parser(sub)
+    _sensitivity_parser(sub)
     return p
 
 

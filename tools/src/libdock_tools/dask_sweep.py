@@ -233,9 +233,11 @@ def _dock_sweep_message(line):
     return line[len("dock-sweep: "):] if line.startswith("dock-sweep: ") else line
 
 
-def main(opts, sweep_args):
+def main(opts, sweep_args, client=None):
     """Runs `dock-tools sweep`; opts: the driver's own options (argparse namespace), sweep_args:
-    dock-sweep's command line. Returns the exit code."""
+    dock-sweep's command line. client: a Dask client to use (and leave open) instead of the one
+    opts name (dock-tools sensitivity runs its rows on one cluster). Returns the exit code."""
+    own_client = client is None
     t0 = time.monotonic()
     log_level = quiet_dask_logs(not opts.dask_logs)
     try:
@@ -260,9 +262,9 @@ def main(opts, sweep_args):
         print(f"({PROGRAM} --help lists the options)", file=sys.stderr)
         return EXIT_USAGE
 
-    client = cluster = None
+    cluster = None
     try:
-        if scheduler != "local":  # a running cluster: it must answer before anything is written
+        if own_client and scheduler != "local":  # a running cluster: it must answer before anything is written
             client = connect(scheduler, opts.scheduler_file, opts.connect_timeout)
         try:
             directory = nat.Directory(line.out_dir, work, line.force_new)
@@ -308,7 +310,8 @@ def main(opts, sweep_args):
         say(f"error: {exc}")
         return EXIT_CLUSTER
     finally:
-        _close(client, cluster)
+        if own_client:
+            _close(client, cluster)
 
 
 def _close(client, cluster):
