@@ -440,6 +440,19 @@ void Plant::add_contact_step_wrench(const Eigen::Matrix3d& R, const Vector6d& nu
     }
 }
 
+bool Plant::inside_hull(const double p[3]) const {
+    dReal radius = 0.0, length = 0.0;
+    dGeomCapsuleGetParams(hull_, &radius, &length);
+    const dReal* c = dGeomGetPosition(hull_);
+    const dReal* R = dGeomGetRotation(hull_);  // the capsule's axis is its local z: column 2
+    const double ax[3] = {R[2], R[6], R[10]};
+    const double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    double t = d[0] * ax[0] + d[1] * ax[1] + d[2] * ax[2];
+    t = std::clamp(t, -0.5 * length, 0.5 * length);
+    const double e[3] = {d[0] - t * ax[0], d[1] - t * ax[1], d[2] - t * ax[2]};
+    return e[0] * e[0] + e[1] * e[1] + e[2] * e[2] < radius * radius;
+}
+
 bool Plant::segment_clear(const double a[3], const double b[3]) const {
     constexpr double kEndMarginM = 1e-3;  // an end on a surface does not block itself
     const double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
@@ -452,7 +465,9 @@ bool Plant::segment_clear(const double a[3], const double b[3]) const {
                 u[2]);
     dGeomRaySetLength(ray_, len - 2.0 * kEndMarginM);
     dContactGeom c[1];
-    if (dCollide(ray_, hull_, 1, c, sizeof(dContactGeom)) > 0) {
+    // The hull hides what lies behind it; an end inside it (an idealised mount, e.g. a transceiver
+    // at the CG) is not hidden by the hull it sits in.
+    if (!inside_hull(a) && !inside_hull(b) && dCollide(ray_, hull_, 1, c, sizeof(dContactGeom)) > 0) {
         return false;
     }
     const std::lock_guard<std::mutex> lock(ode_trimesh_mutex());

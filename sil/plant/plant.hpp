@@ -138,8 +138,11 @@ class Plant {
     /// True when the straight segment from a to b ({D}, m) crosses neither the station (its
     /// trimesh and end stop) nor the hull: a ray cast against the ODE geometry of the last step
     /// (the USBL's line of sight, docs/sensing.md). The last millimetre at each end is not
-    /// tested, so an end on a surface does not block itself. Takes ode_trimesh_mutex().
+    /// tested, so an end on a surface does not block itself; an end inside the hull (an idealised
+    /// mount) is not hidden by the hull. Takes ode_trimesh_mutex().
     bool segment_clear(const double a[3], const double b[3]) const;
+    /// True when p ({D}, m) lies inside the hull's capsule.
+    bool inside_hull(const double p[3]) const;
     const Hydrodynamics& hydrodynamics() const { return hydro_; }
     const VehicleParams& vehicle_params() const { return hydro_.params(); }
     const StationGeometry& station() const { return *station_; }

@@ -41,15 +41,15 @@ RunKey parse_run_key(const std::string& text);
 /// What a sweep asks for. The current grid is the product of the two axes:
 /// current_index = i_u * currents_v_mps.size() + i_v, u_c = currents_u_mps[i_u], v_c = currents_v_mps[i_v].
 struct SweepRequest {
-    std::vector<int> levels;               ///< benchmark levels, each 1..3, no repeats
-    std::vector<int> method_ids;           ///< dock_method_t ids, each 1..7, no repeats
-    std::vector<double> currents_u_mps;    ///< grid axis u_c (in {D}, x), ascending [m/s]
-    std::vector<double> currents_v_mps;    ///< grid axis v_c (in {D}, y), ascending [m/s]
-    int trials = 0;                        ///< trials per (level, method, current), >= 1
-    double start_x_m = -300.0;             ///< nominal start position in {D}, x [m]
-    double start_y_m = 0.0;                ///< nominal start position in {D}, y [m]
-    double start_heading_rad = 0.0;        ///< nominal start heading [rad]
-    std::vector<LawSetting> law_settings;  ///< law parameters away from their defaults (normalised: table order)
+    std::vector<int> levels;             ///< benchmark levels, each 1..3, no repeats
+    std::vector<int> method_ids;         ///< dock_method_t ids, each 1..7, no repeats
+    std::vector<double> currents_u_mps;  ///< grid axis u_c (in {D}, x), ascending [m/s]
+    std::vector<double> currents_v_mps;  ///< grid axis v_c (in {D}, y), ascending [m/s]
+    int trials = 0;                      ///< trials per (level, method, current), >= 1
+    double start_x_m = -300.0;           ///< nominal start position in {D}, x [m]
+    double start_y_m = 0.0;              ///< nominal start position in {D}, y [m]
+    double start_heading_rad = 0.0;      ///< nominal start heading [rad]
+    std::vector<Setting> law_settings;   ///< every --set, the laws' and the bench's (normalised: table order)
     std::string station_estimate =
         "fixes";  ///< Levels 2/3 station position source: "fixes", "fixes-gated" or "filtered"
     std::string guidance =

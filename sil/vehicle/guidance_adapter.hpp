@@ -21,12 +21,13 @@
 namespace sil {
 
 struct GuidanceConfig {
-    int method_id = 0;                     ///< dock_method_t 1..7
-    double dt_s = 0.1;                     ///< guidance period (10 Hz) [s]
-    double dock_speed_mps = 1.0;           ///< u_dock given to the law every step [m/s], > 0
-    double yaw_rate_max_radps = 0.2;       ///< r_max of the low-level controller, given to the touchdown law [rad/s]
-    std::vector<LawSetting> law_settings;  ///< parameters set away from libdock's defaults (applied after them)
-    PilEndpoint pil;                       ///< processor-in-the-loop: when pil.enabled(), the law runs on the firmware
+    int method_id = 0;                  ///< dock_method_t 1..7
+    double dt_s = 0.1;                  ///< guidance period (10 Hz) [s]
+    double dock_speed_mps = 1.0;        ///< u_dock given to the law every step [m/s], > 0
+    double yaw_rate_max_radps = 0.2;    ///< r_max of the low-level controller, given to the touchdown law [rad/s]
+    std::vector<Setting> law_settings;  ///< the run's settings; the rows of this method's table are applied
+                                        ///< after libdock's defaults (the bench's tables are not the law's)
+    PilEndpoint pil;                    ///< processor-in-the-loop: when pil.enabled(), the law runs on the firmware
 };
 
 /// A processor-in-the-loop link or firmware failure during a step (the run's outcome is

@@ -300,6 +300,16 @@ START_TEST(test_line_of_sight_hull) {
     const double c[3] = {-22.0, 0.0, -0.2}, d[3] = {-18.0, 0.0, -0.2};
     ck_assert(!plant.segment_clear(a, b));
     ck_assert(plant.segment_clear(c, d));
+    // an end inside the hull (an idealised transceiver at the CG) is not hidden by that hull; the
+    // station still hides it (behind the station: the end stop and the tube)
+    const double cg[3] = {-20.0, 0.0, 0.0}, tp[3] = {0.0, 0.0, 0.0};
+    ck_assert(plant.inside_hull(cg) && !plant.inside_hull(c));
+    ck_assert(plant.segment_clear(cg, tp));
+    sil::UsblParams at_cg = exact(static_cast<int>(sil::UsblModelKind::Tong));
+    sil::UsblModel idealised(at_cg, 12);
+    ck_assert(idealised.measure(2.0, truth_of(plant), f, &los));
+    plant.reset(4.0, 0.0, kPi, 0.0, 0.0);
+    ck_assert(!idealised.measure(3.0, truth_of(plant), f, &los));
 }
 END_TEST
 

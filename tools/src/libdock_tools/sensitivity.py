@@ -204,7 +204,8 @@ def sweep_args(study, level, row):
 def collect(study_dir, study, reading="survey"):
     """{level: [(row, {method: score}, docked)]} of the rows whose sweep exists and is complete;
     a row not yet run (or partial) is listed with None."""
-    from .sweep import summarise_sweep
+    from .logio import LogError
+    from .sweep import SweepError, summarise_sweep
     from . import tables
     out = {}
     for level in study["levels"]:
@@ -214,7 +215,11 @@ def collect(study_dir, study, reading="survey"):
             scores = None
             docked = None
             if os.path.isdir(d) and os.path.exists(os.path.join(d, "results.lcmlog")):
-                _, s = summarise_sweep(d, reading=reading)
+                try:
+                    _, s = summarise_sweep(d, reading=reading)
+                except (LogError, SweepError):  # a row still starting (no result yet): not run yet
+                    rows.append((row, None, None))
+                    continue
                 lr = [r for r in tables.level_rows(s, 0)] if len(s.levels) else []
                 if lr and all(r["runs"] == r["expected_runs"] for r in lr):
                     scores = {r["method"]: r["score"] for r in lr}
