@@ -75,17 +75,30 @@ std::string SettingCatalog::value_text(const SettingRow& row, double value) {
 }
 
 Setting SettingCatalog::parse(const std::string& text) const {
+    // What the messages echo of the input: at most kShownBytes of each part, bytes outside
+    // printable ASCII as \xNN (a 100 kB name was echoed whole, control bytes included).
+    constexpr std::size_t kShownBytes = 64;
+    const auto shown = [](const std::string& s) { return quoted_for_message(s, kShownBytes); };
     const std::size_t dot = text.find('.');
     const std::size_t eq = text.find('=');
     if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
-        throw std::invalid_argument("'" + text +
+        throw std::invalid_argument("'" + shown(text) +
                                     "' is not TABLE.PARAM=VALUE (e.g. pure-pursuit.lookahead_m=5, "
                                     "usbl.phase_sigma_rad=0.004)");
     }
     const std::string name = trim(text.substr(0, dot));
     const std::string param = trim(text.substr(dot + 1, eq - dot - 1));
     const std::string value = trim(text.substr(eq + 1));
-    const SettingTable& t = table(name);  // throws, naming the tables
+    const SettingTable* found_table = nullptr;
+    try {
+        found_table = &table(name);  // throws, naming the tables
+    } catch (const std::invalid_argument& e) {
+        std::string msg = e.what();  // the name it quotes, shown as the others
+        const std::size_t at = msg.find("'" + name + "'");
+        if (at != std::string::npos) msg.replace(at, name.size() + 2, "'" + shown(name) + "'");
+        throw std::invalid_argument(msg);
+    }
+    const SettingTable& t = *found_table;
     std::uint32_t index = 0;
     bool found = false;
     for (std::uint32_t i = 0; i < t.rows.size() && !found; ++i) {
@@ -100,7 +113,7 @@ Setting SettingCatalog::parse(const std::string& text) const {
             if (r.fixed.empty()) names += (names.empty() ? "" : " ") + r.name;
         }
         throw std::invalid_argument((t.id < kFirstBenchTableId ? "method " : "table ") + name + " has no parameter '" +
-                                    param + "' (parameters: " + names + ")");
+                                    shown(param) + "' (parameters: " + names + ")");
     }
     const SettingRow& row = t.rows[index];
     if (!row.fixed.empty()) throw std::invalid_argument(name + "." + param + " is " + row.fixed);
@@ -119,11 +132,13 @@ Setting SettingCatalog::parse(const std::string& text) const {
             ok = true;
         }
     } else {
-        ok = parse_double(value, &v) && (!row.single_precision || std::fabs(v) <= kMaxFloat);
-        v = stored(row, v);
+        ok = parse_double(value, &v);  // a finite number: 1e308 and FLT_MAX are numbers, out of range below
     }
-    if (!ok || !(v >= stored(row, row.min_value) && v <= stored(row, row.max_value))) {
-        throw std::invalid_argument(name + "." + param + "=" + value + ": " +
+    // a float row: a number beyond the float range is out of it (before it is rounded to a float)
+    const bool representable = row.choice || !row.single_precision || std::fabs(v) <= kMaxFloat;
+    if (ok && !row.choice) v = stored(row, v);
+    if (!ok || !representable || !(v >= stored(row, row.min_value) && v <= stored(row, row.max_value))) {
+        throw std::invalid_argument(name + "." + param + "=" + shown(value) + ": " +
                                     (ok ? "outside the allowed range" : "not a valid value") + "; " + describe(row));
     }
     return Setting{t.id, index, v};

@@ -183,6 +183,27 @@ def scan_frames(path) -> FrameIndex:
     return idx
 
 
+def first_channel(path):
+    """The channel name of a log's first event, or None when the file does not start with a sound
+    event header (too short, another sync word, an implausible channel length, not ASCII). Reads
+    only the first header: a results log starts with RUN_RESULT, a run's log with another channel."""
+    path = os.fspath(path)
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(HEADER_SIZE + MAX_CHANNEL_LENGTH)
+    except OSError as exc:
+        raise LogError(path, None, f"cannot read ({exc.strerror})") from None
+    if len(head) < HEADER_SIZE:
+        return None
+    sync, _num, _ts, chlen, _dlen = _HEADER.unpack_from(head, 0)
+    if sync != SYNC_WORD or not 0 < chlen <= MAX_CHANNEL_LENGTH or len(head) < HEADER_SIZE + chlen:
+        return None
+    try:
+        return head[HEADER_SIZE:HEADER_SIZE + chlen].decode("ascii")
+    except UnicodeDecodeError:
+        return None
+
+
 def read_events(path, channels=None, index: FrameIndex | None = None):
     """Reads and decodes the events of a log with lcm.EventLog and the generated types.
 
@@ -237,11 +258,13 @@ _NP_TYPES = {"int8_t": "i1", "int16_t": "i2", "int32_t": "i4", "int64_t": "i8", 
              "double": "f8", "boolean": "?", "byte": "u1"}
 
 
-def message_dtype(lcm_type) -> np.dtype:
-    """numpy structured dtype of a generated LCM type (strings as U32, fixed arrays as sub-arrays)."""
+def message_dtype(lcm_type, string_lengths=None) -> np.dtype:
+    """numpy structured dtype of a generated LCM type: fixed arrays as sub-arrays, each string field
+    as U<n> with n = string_lengths[name] (default 32; to_structured passes the longest it holds)."""
+    lengths = string_lengths or {}
     fields = []
     for name, tname, dims in zip(lcm_type.__slots__, lcm_type.__typenames__, lcm_type.__dimensions__):
-        base = "U32" if tname == "string" else _NP_TYPES[tname]
+        base = f"U{max(1, int(lengths.get(name, 32)))}" if tname == "string" else _NP_TYPES[tname]
         if dims:
             fields.append((name, base, tuple(int(d) for d in dims)))
         else:
@@ -250,13 +273,19 @@ def message_dtype(lcm_type) -> np.dtype:
 
 
 def to_structured(messages, lcm_type) -> np.ndarray:
-    """Decoded messages -> one numpy structured array (one row per message)."""
-    dt = message_dtype(lcm_type)
+    """Decoded messages -> one numpy structured array (one row per message). Each string field is
+    as wide as the longest value it holds, so no string is cut (a law_settings text is often longer
+    than 32 characters)."""
     getter = operator.attrgetter(*lcm_type.__slots__)
-    return np.array([getter(m) for m in messages], dtype=dt) if messages else np.zeros(0, dt)
+    rows = [getter(m) for m in messages]
+    lengths = {name: max((len(r[i]) for r in rows), default=1)
+               for i, (name, tname) in enumerate(zip(lcm_type.__slots__, lcm_type.__typenames__))
+               if tname == "string"}
+    dt = message_dtype(lcm_type, lengths)
+    return np.array(rows, dtype=dt) if rows else np.zeros(0, dt)
 
 
-RESULT_DTYPE = message_dtype(_dock.run_result_t)
+RESULT_DTYPE = message_dtype(_dock.run_result_t)  # nominal (strings U32); read_results sizes strings to the data
 
 
 # --- the results-log reader contract --------------------------------------------------------
@@ -292,8 +321,8 @@ def check_result_fields(r) -> str:
         return f"method id {r.method_id} is not 1..7"
     if r.method != name:
         return f"method name '{r.method}' is not that of method id {r.method_id}"
-    if not 0 <= r.outcome <= 5:
-        return f"outcome code {r.outcome} is not 0..5"
+    if not 0 <= r.outcome < len(_OUTCOME_NAMES):
+        return f"outcome code {r.outcome} is not 0..{len(_OUTCOME_NAMES) - 1}"
     if r.outcome_name != _OUTCOME_NAMES[r.outcome]:
         return f"outcome name '{r.outcome_name}' is not that of outcome code {r.outcome}"
     if r.mouth_crossed not in (0, 1) or r.throat_crossed not in (0, 1):
@@ -459,8 +488,8 @@ def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
 
 
 def read_results(path, manifest=None) -> tuple[np.ndarray, FrameIndex]:
-    """Reads a results log under the reader contract into a structured array with RESULT_DTYPE
-    fields (valid events only, file order). manifest: the sweep's manifest (sweep.load_manifest)
+    """Reads a results log under the reader contract into a structured array with the fields of
+    dock.run_result_t (valid events only, file order). manifest: the sweep's manifest (sweep.load_manifest)
     to check each run against, or None. Raises LogError for a file that cannot be used (missing,
     empty, first event not valid, schema 1); warns (LogWarning) for each damaged range left out."""
     path = os.fspath(path)
@@ -511,9 +540,31 @@ class RunLog:
         return len(self.channels.get(channel, ()))
 
 
+def check_one_run(index: FrameIndex):
+    """A run's log holds one run: its event numbers increase (LCM numbers a log's events 0, 1, 2, ...)
+    and it has at most one RUN_RESULT. LogError otherwise: two logs joined, or a sweep's results log
+    (one RUN_RESULT per run)."""
+    path = index.path
+    results = [i for i, ch in enumerate(index.channels) if ch == "RUN_RESULT"]
+    if len(results) > 1:
+        whole = len(results) == len(index)
+        raise LogError(path, int(index.offsets[results[1]]),
+                       f"{len(results)} RUN_RESULT events: this is not one run's log "
+                       + ("but a sweep's results log (score it with dock-tools score; a run's log comes from "
+                          "dock-sim --log or dock-sweep --log-run)" if whole else "(two logs joined?)"))
+    back = np.flatnonzero(np.diff(index.event_numbers) <= 0)
+    if back.size:
+        i = int(back[0]) + 1
+        raise LogError(path, int(index.offsets[i]),
+                       f"event {i} is numbered {int(index.event_numbers[i])} after {int(index.event_numbers[i - 1])}: "
+                       f"a second log starts here (two logs joined?); inspect reads one run's log")
+
+
 def read_run_log(path, channels=None) -> RunLog:
-    """Reads a dock-sim run log into arrays per channel."""
-    index, msgs, _ = read_events(path, channels)
+    """Reads a dock-sim run log into arrays per channel (check_one_run: exactly one run)."""
+    index = scan_frames(path)
+    check_one_run(index)
+    index, msgs, _ = read_events(path, channels, index)
     arrays = {ch: to_structured(m, CHANNEL_TYPES[ch]) for ch, m in msgs.items()}
     res = arrays.get("RUN_RESULT")
     result = res[-1] if res is not None and len(res) else None

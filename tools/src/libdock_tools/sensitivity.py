@@ -400,7 +400,8 @@ def run(opts):
     try:
         if opts.scheduler != "local" or opts.scheduler_file:
             client = ds.connect(ds.check_scheduler_address(opts.scheduler) if not opts.scheduler_file else None,
-                                opts.scheduler_file, opts.connect_timeout)
+                                opts.scheduler_file, ds.seconds_option("--connect-timeout", opts.connect_timeout,
+                                                                       ds.MAX_CONNECT_TIMEOUT_S))
         for level in levels:
             for row in study["rows"]:
                 args = sweep_args(study, level, row)
