@@ -92,6 +92,11 @@ def test_study_file_round_trip_and_refusal(tmp_path):
     other = sensitivity.study_json([2, 3], "protocol", 1, rows[:1])
     with pytest.raises(StudyError, match="another study"):
         sensitivity.prepare(str(d), other)
+    # one level of the study at a time is the same study; a level it does not hold is not
+    sensitivity.prepare(str(d), sensitivity.study_json([3], "protocol", 1, rows))
+    with pytest.raises(StudyError, match="a study of levels 2, 3"):
+        sensitivity.prepare(str(d), sensitivity.study_json([1, 2], "protocol", 1, rows))
+    assert sensitivity.load_study(str(d))["levels"] == [2, 3]  # the record is not rewritten
     (d / "study.json").write_text('{"format": "x"}')
     with pytest.raises(StudyError, match="format"):
         sensitivity.load_study(str(d))

@@ -343,9 +343,12 @@ def prepare(study_dir, study):
         old = load_study(study_dir)
         new = dict(study)
         new["rows"] = [Row(**r) for r in study["rows"]]
-        for key in ("levels", "grid", "trials", "rows"):
+        for key in ("grid", "trials", "rows"):
             if old[key] != new[key]:
                 raise StudyError(f"{p}: describes another study ({key} differ); use another --out directory")
+        if not set(new["levels"]) <= set(old["levels"]):
+            raise StudyError(f"{p}: describes a study of levels {', '.join(str(x) for x in old['levels'])}; "
+                             f"use another --out directory for others")
         return
     tmp = p + ".tmp"
     with open(tmp, "w", encoding="utf-8") as fh:
@@ -380,11 +383,13 @@ def run(opts):
             raise StudyError(f"--levels: {opts.levels} (each 1, 2 or 3)")
         if opts.trials < 1:
             raise StudyError("--trials: must be at least 1")
-        rows = select_rows(default_rows(defaults_from_native(nat)), opts.rows)
+        all_rows = default_rows(defaults_from_native(nat))
+        rows = select_rows(all_rows, opts.rows)
     except (StudyError, ValueError) as exc:
         ds.say(f"{PROGRAM}: {exc}")
         return ds.EXIT_USAGE
-    study = study_json(levels, opts.grid, opts.trials, rows)
+    # the study is every row (study.json records them all); --rows and --levels choose what runs now
+    study = study_json(levels, opts.grid, opts.trials, all_rows)
     if opts.list:
         for r in rows:
             print(f"{r.name:28s} {r.source:22s} {r.label}" + (f"  [{' '.join(r.settings)}]" if r.settings else ""))
@@ -395,6 +400,7 @@ def run(opts):
         ds.say(f"{PROGRAM}: {exc}")
         return ds.EXIT_DIRECTORY
     study = load_study(opts.out)
+    wanted = {r.name for r in rows}
     client = cluster = None
     rc = ds.EXIT_OK
     try:
@@ -404,6 +410,8 @@ def run(opts):
                                                                        ds.MAX_CONNECT_TIMEOUT_S))
         for level in levels:
             for row in study["rows"]:
+                if row.name not in wanted:
+                    continue
                 args = sweep_args(study, level, row)
                 args[1] = row_dir(opts.out, level, row)
                 if not opts.quiet:
