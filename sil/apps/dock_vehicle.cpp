@@ -17,7 +17,7 @@
 #include "cli_common.hpp"
 #include "sil/plant/vehicle_params.hpp"
 #include "sil/run/scenario.hpp"
-#include "sil/vehicle/law_settings.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/vehicle_server.hpp"
 
@@ -57,13 +57,13 @@ sil::VehicleServerConfig config_of(const CLI::App& app, const Line& l) {
     } catch (const std::invalid_argument& e) {
         throw sil::cli::UsageError(std::string("--method: ") + e.what());
     }
-    c.law_settings = sil::cli::resolve_sets(l.sets);
-    for (const sil::LawSetting& x : c.law_settings) {
-        if (x.method_id != c.method_id) {
-            throw sil::cli::UsageError("--set " + sil::law_setting_text(x) + ": not a parameter of --method " +
-                                       l.method);
+    c.settings = sil::cli::resolve_sets(l.sets);
+    for (const sil::Setting& x : c.settings) {
+        if (sil::is_law_table(x.table_id) && x.table_id != c.method_id) {
+            throw sil::cli::UsageError("--set " + sil::setting_text(x) + ": not a parameter of --method " + l.method);
         }
     }
+    c.settings_text = sil::settings_text(c.settings);
     c.pil = sil::cli::pil_endpoint_of(app, l.pil);
     // The vehicle's controller, tuned on its own model of the vehicle (as run_one tunes it).
     c.control = sil::controller_params_for(sil::sparus2_params(), sil::loop_rates::kControlPeriodS);

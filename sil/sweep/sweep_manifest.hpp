@@ -27,7 +27,7 @@ std::string manifest_json(const SweepRequest& request);
 /// Parses a manifest: checks size and nesting depth first (the schema's limits), then the format
 /// name and the version (version 1 is refused by name), then the schema (every key, type and
 /// range), the schema's x-libdock-rules (names and ids agree, axes ascend, grid_size, run_count),
-/// the law settings through libdock's table (exactly as law_settings_text writes them), and that
+/// the law settings through libdock's table (exactly as settings_text writes them), and that
 /// the request it describes is valid. Throws std::invalid_argument naming the problem.
 SweepRequest parse_manifest(const std::string& json_text);
 

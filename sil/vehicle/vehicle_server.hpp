@@ -19,12 +19,14 @@ namespace sil {
 
 /// What the vehicle computer is configured with (its command line and its own vehicle model).
 struct VehicleServerConfig {
-    int method_id = 0;                     ///< the law it runs, dock_method_t 1..7
-    std::vector<LawSetting> law_settings;  ///< its parameters away from libdock's defaults
-    PilEndpoint pil;                       ///< processor-in-the-loop: the law on the firmware
-    LowLevelControlParams control;         ///< its controller (control.dt_s: its control period)
-    int connect_timeout_ms = 60000;        ///< how long to wait for a SIM_START [ms]
-    int peer_timeout_ms = 2000;            ///< how long to wait for the next tick, beyond the plant's pacing [ms]
+    int method_id = 0;               ///< the law it runs, dock_method_t 1..7
+    std::vector<Setting> settings;   ///< its --set rows away from the defaults: its law's and the navigation's
+    std::string settings_text;       ///< their canonical text (run_result_t's law_settings; a run asking
+                                     ///< for other settings is refused)
+    PilEndpoint pil;                 ///< processor-in-the-loop: the law on the firmware
+    LowLevelControlParams control;   ///< its controller (control.dt_s: its control period)
+    int connect_timeout_ms = 60000;  ///< how long to wait for a SIM_START [ms]
+    int peer_timeout_ms = 2000;      ///< how long to wait for the next tick, beyond the plant's pacing [ms]
 };
 
 /// How serving a run ended.

@@ -35,6 +35,10 @@ START_TEST(test_cli_errors) {
     ck_assert_int_eq(
         run_cli({"--out", dir, "--trials", "1", "--methods", "pgcc", "--set", "pure-pursuit.lookahead_m=8"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--station-estimate", "gps"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.phase_sigma_rad=-1"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.model=3"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "navigation.nope=1"}), 2);
+    ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1", "--set", "usbl.min_range_m=2000"}), 2);
     ck_assert_int_eq(run_cli({"--out", dir, "--full", "--station-estimate", "filtered"}), 2);
     // Defect 8: a request over the run-count cap is a usage error before anything is allocated
     ck_assert_int_eq(run_cli({"--out", dir, "--trials", "1000000"}), 2);

@@ -335,6 +335,9 @@ _SECTIONS = [(_field(s["flag"]), [n for n in _RR.__slots__ if n.startswith(s["pr
               s["message"]) for s in _LIMITS["sections"]]
 _STATION_ESTIMATES = tuple(_LIMITS["station_estimate"]["names"])
 _LEVEL1_ESTIMATE = _LIMITS["station_estimate"]["level1"]
+# the setting that gives the laws the truth at Levels 2/3 (sil/sensing/sensing_settings.hpp)
+TRUTH_INFORMATION_SETTING = _LIMITS["station_estimate"]["truth_setting"]
+_METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 _ESTIMATE_LIST = ", ".join(_STATION_ESTIMATES[:-1]) + " or " + _STATION_ESTIMATES[-1]
 _AGAINST = _LIMITS["against_manifest"]
 LEVEL1_START_M = _AGAINST["level1_start_perturbation_m"]                   # Level 1 start perturbation [m]
@@ -386,9 +389,9 @@ def check_result_fields(r) -> str:
         return problem
     if r.station_estimate not in _STATION_ESTIMATES:
         return f"station estimate '{printable(r.station_estimate)}' is not {_ESTIMATE_LIST}"
-    if (r.level == 1) != (r.station_estimate == _LEVEL1_ESTIMATE):
+    if (r.level == 1 or TRUTH_INFORMATION_SETTING in r.law_settings) != (r.station_estimate == _LEVEL1_ESTIMATE):
         return (f"station estimate '{printable(r.station_estimate)}' at level {r.level} ({_LEVEL1_ESTIMATE} at level 1 "
-                f"only)")
+                f"only, or with {TRUTH_INFORMATION_SETTING})")
     return ""
 
 
@@ -450,11 +453,15 @@ def check_result_against(r, manifest) -> str:
             and abs(_wrap_pi(r.start_heading_rad - st["heading_rad"])) <= dh):
         return (f"run {key} started at {format_number(r.start_x_m)},{format_number(r.start_y_m)}, not at the "
                 f"manifest's start")
-    estimate = _LEVEL1_ESTIMATE if r.level == 1 else manifest["station_estimate"]
+    truth = r.level == 1 or TRUTH_INFORMATION_SETTING in manifest["law_settings"]
+    estimate = _LEVEL1_ESTIMATE if truth else manifest["station_estimate"]
     if r.station_estimate != estimate:
         return f"run {key} has station estimate '{printable(r.station_estimate)}', the manifest '{estimate}'"
+    # a run carries its own method's rows and every row of the bench's tables (sensors, navigation,
+    # station), in the manifest's order (sil::make_run_spec)
     prefix = _METHOD_NAMES[r.method_id] + "."
-    settings = ";".join(s for s in manifest["law_settings"] if s.startswith(prefix))
+    settings = ";".join(s for s in manifest["law_settings"]
+                        if s.startswith(prefix) or s.split(".", 1)[0] not in _METHOD_IDS)
     if r.law_settings != settings:
         return f"run {key} has law settings '{printable(r.law_settings)}', the manifest '{settings}'"
     return ""
