@@ -14,7 +14,7 @@ set(LIBDOCK_C_WARNINGS
 # every law has in the same form, generated from DOCK_LAWS) has no header of its own.
 set(LIBDOCK_MODULES
   dock_common dock_angle dock_pid dock_ilos dock_hysteresis dock_fuzzy_tables dock_params
-  pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path
+  pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path alos_entry
   dock_law)
 set(LIBDOCK_SOURCES src/dock_law_core.c)
 set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h"

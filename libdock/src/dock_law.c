@@ -1,6 +1,6 @@
 /**
  * @file dock_law.c
- * @brief Dispatcher over the seven guidance laws (dock_law.h): forwards each call to the law
+ * @brief Dispatcher over the guidance laws (dock_law.h): forwards each call to the law
  *        selected by the method tag. The name table and the switches are generated from
  *        DOCK_LAWS. No heap, no stdio, no libc string functions.
  */

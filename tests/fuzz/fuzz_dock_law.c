@@ -3,7 +3,8 @@
  *
  * The fuzz input is decoded as:
  *   byte 0      method: LIBDOCK_FUZZ_METHOD (a method name or id, read once at start) forces it;
- *               otherwise byte 0 % 9 (0 and 8 are invalid ids, to exercise the dispatcher);
+ *               otherwise byte 0 % (DOCK_METHOD_COUNT + 2) (0 and DOCK_METHOD_COUNT + 1 are invalid
+ *               ids, to exercise the dispatcher);
  *   byte 1      parameter mode (% 4), on the law's parameter table (dock_params.h): 0 defaults;
  *               1 defaults with 1-4 rows replaced by fuzzed values (written past the row check);
  *               2 defaults with every row scaled by one fuzzed factor; 3 the whole parameter
@@ -131,7 +132,8 @@ static int mode_known(int32_t mode)
            (mode == DOCK_MODE_TD_CROSS_TRACK) || (mode == DOCK_MODE_TD_FINAL_ALIGN) ||
            ((mode >= DOCK_MODE_SS_CROSS_TRACK) && (mode <= DOCK_MODE_SS_FINAL)) ||
            ((mode >= DOCK_MODE_SP_APPROACH) && (mode <= DOCK_MODE_SP_SLIDE_SRG)) ||
-           ((mode > DOCK_MODE_FUZZY_SECTION_BASE) && (mode <= DOCK_MODE_FUZZY_SECTION_BASE + 15));
+           ((mode > DOCK_MODE_FUZZY_SECTION_BASE) && (mode <= DOCK_MODE_FUZZY_SECTION_BASE + 15)) ||
+           (mode == DOCK_MODE_AE_APPROACH) || (mode == DOCK_MODE_AE_INSIDE);
 }
 
 static void fail(const char *what, int method, int step, dock_status_t st, const dock_input_t *in,
@@ -161,7 +163,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
             char *end = NULL;
             long v = strtol(env, &end, 10);
             if ((end == NULL) || (*end != '\0') || (v < DOCK_METHOD_FIRST) || (v > DOCK_METHOD_LAST)) {
-                fprintf(stderr, "fuzz_dock_law: LIBDOCK_FUZZ_METHOD=%s is not a method name or id 1..7\n", env);
+                fprintf(stderr, "fuzz_dock_law: LIBDOCK_FUZZ_METHOD=%s is not a method name or id %d..%d\n", env,
+                        DOCK_METHOD_FIRST, DOCK_METHOD_LAST);
                 exit(2);
             }
             g_forced_method = (int)v;
@@ -288,7 +291,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     dock_law_state_t state;
     int n_ops = 0;
     const uint8_t b0 = rd_u8(&r);
-    const int method = (g_forced_method != 0) ? g_forced_method : (int)(b0 % 9u);
+    const int method = (g_forced_method != 0) ? g_forced_method : (int)(b0 % (uint8_t)(DOCK_METHOD_COUNT + 2));
     const uint8_t pmode = (uint8_t)(rd_u8(&r) % 4u);
     const uint8_t dt_sel = rd_u8(&r);
     const float dt_s = (dt_sel < 200u) ? k_steps[dt_sel % 8u] : rd_value(&r, 1.0f, 2.0f);

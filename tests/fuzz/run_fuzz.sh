@@ -5,9 +5,10 @@
 #       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all into <work-dir>/fuzz_dock_law
 #   run_fuzz.sh run <work-dir> <method-name>|any <seconds> <seed>
 #       one bounded run with the method forced (LIBDOCK_FUZZ_METHOD), or, with "any", taken from
-#       the input's first byte (the seven ids and the invalid ids 0 and 8); corpus in
-#       <work-dir>/corpus/<method>, crash artifacts in <work-dir>/artifacts/; libFuzzer's -seed is
-#       <seed> (tests/fuzz/CMakeLists.txt: the method id from the table of the laws, 8 for any),
+#       the input's first byte (the ids of the table of the laws and the invalid ids 0 and
+#       DOCK_METHOD_COUNT + 1); corpus in <work-dir>/corpus/<method>, crash artifacts in
+#       <work-dir>/artifacts/; libFuzzer's -seed is <seed> (tests/fuzz/CMakeLists.txt: the method
+#       id from the table of the laws, DOCK_METHOD_COUNT + 1 for any),
 #       so a run starts from the same random state every time. Fails on any crash, leak, timeout
 #       or sanitizer report. Prints the number of executions.
 set -euo pipefail

@@ -41,11 +41,12 @@ static const struct {
     {DOCK_MODE_TD_CROSS_TRACK, DOCK_MODE_TD_FINAL_ALIGN},                  /* touchdown */
     {DOCK_MODE_SS_CROSS_TRACK, DOCK_MODE_SS_FINAL},                        /* sideslip */
     {DOCK_MODE_SP_APPROACH, DOCK_MODE_SP_SLIDE_SRG},                       /* sliding path */
+    {DOCK_MODE_AE_APPROACH, DOCK_MODE_AE_INSIDE},                          /* ALOS entry */
 };
 
 /* Every dock_mode_t value besides UNINIT (dock_types.h). */
-static const int32_t ALL_MODES[] = {1,  2,  10, 11, 20, 21, 22, 23, 30, 31, 32, 41, 42, 43,
-                                    44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 999};
+static const int32_t ALL_MODES[] = {1,  2,  10, 11, 20, 21, 22, 23, 30, 31, 32, 41, 42, 43, 44,
+                                    45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 60, 61, 999};
 
 static int mode_of_law(dock_method_t m, int32_t mode)
 {

@@ -5,7 +5,7 @@
  * dispatcher's default_params; the rest is walked where its own behaviour is tested:
  *   dock_common.h, dock_angle.h, dock_pid.h, dock_ilos.h, dock_hysteresis.h,
  *   dock_fuzzy_tables.h, dock_law_default_params                          here
- *   dock_<law>_default_params / validate / init / reset / step (all seven),
+ *   dock_<law>_default_params / validate / init / reset / step (every law of DOCK_LAWS),
  *   dock_law_validate / init / reset / step                               test_law_contract.c
  *   dock_param_table_*, dock_law_param_*                                  test_params.c,
  *                                                                         test_law_contract.c

@@ -20,12 +20,13 @@
 
 /* ---- names ---- */
 
-static const char *const k_names[DOCK_METHOD_COUNT] = {"pure-pursuit", "pgcc",     "cross-track", "fuzzy",
-                                                       "touchdown",    "sideslip", "sliding-path"};
+static const char *const k_names[DOCK_METHOD_COUNT] = {"pure-pursuit", "pgcc",     "cross-track",  "fuzzy",
+                                                       "touchdown",    "sideslip", "sliding-path", "alos-entry"};
 
 START_TEST(test_ids_are_stable)
 {
-    /* docs/design.md: ids 1..7 in this order (they appear in logs and seeds). */
+    /* docs/design.md: ids 1..8 in this order (they appear in logs and seeds): the survey's seven,
+     * then ours. */
     ck_assert_int_eq(DOCK_METHOD_PURE_PURSUIT, 1);
     ck_assert_int_eq(DOCK_METHOD_PGCC, 2);
     ck_assert_int_eq(DOCK_METHOD_CROSS_TRACK, 3);
@@ -33,7 +34,8 @@ START_TEST(test_ids_are_stable)
     ck_assert_int_eq(DOCK_METHOD_TOUCHDOWN, 5);
     ck_assert_int_eq(DOCK_METHOD_SIDESLIP, 6);
     ck_assert_int_eq(DOCK_METHOD_SLIDING_PATH, 7);
-    ck_assert_int_eq(DOCK_METHOD_COUNT, 7);
+    ck_assert_int_eq(DOCK_METHOD_ALOS_ENTRY, 8);
+    ck_assert_int_eq(DOCK_METHOD_COUNT, 8);
 }
 END_TEST
 
@@ -74,7 +76,7 @@ END_TEST
 
 START_TEST(test_unknown_ids_and_null)
 {
-    static const int bad[] = {0, 8, -1, 100};
+    static const int bad[] = {0, DOCK_METHOD_COUNT + 1, -1, 100};
     size_t i;
     const char *name = "untouched";
     dock_method_t out;
@@ -161,7 +163,7 @@ START_TEST(test_defaults_bad_arguments)
         ck_assert_msg(memcmp(&before, &p, sizeof p) == 0, "%s: params written", cases[i].desc);
     }
     ck_assert_int_eq(dock_law_default_params((dock_method_t)0, 0.1f, &p), DOCK_E_UNKNOWN_METHOD);
-    ck_assert_int_eq(dock_law_default_params((dock_method_t)8, 0.1f, &p), DOCK_E_UNKNOWN_METHOD);
+    ck_assert_int_eq(dock_law_default_params((dock_method_t)(DOCK_METHOD_COUNT + 1), 0.1f, &p), DOCK_E_UNKNOWN_METHOD);
     ck_assert_int_eq(dock_law_default_params(DOCK_METHOD_FUZZY, 0.1f, NULL), DOCK_E_NULL);
     /* The largest step is accepted. */
     ck_assert_int_eq(dock_law_default_params(DOCK_METHOD_FUZZY, DOCK_MAX_DT_S, &p), DOCK_OK);

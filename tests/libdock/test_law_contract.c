@@ -1,8 +1,8 @@
 /**
  * Check suite "law_contract": the contract every guidance law keeps (dock_common.h, dock_law.h,
- * dock_params.h and each law's header), run over all seven method ids through dock_law_* and,
+ * dock_params.h and each law's header), run over every method id of DOCK_LAWS through dock_law_* and,
  * where the law's own function is the one under test, through its direct call (generated from
- * DOCK_LAWS, law_test_util.h). One TCase per behaviour, each a loop over the seven laws:
+ * DOCK_LAWS, law_test_util.h). One TCase per behaviour, each a loop over the laws:
  *  - table: the law's parameter table describes its params struct (rows cover it, dt_s first,
  *    finite bounds, defaults inside them, names unique and found) and the defaults come from it;
  *  - nulls_dispatcher, nulls_law: every NULL argument of default_params / validate / init /
@@ -642,7 +642,7 @@ START_TEST(docs_list_every_row)
 }
 END_TEST
 
-/* One TCase per behaviour, each a loop over the seven laws. */
+/* One TCase per behaviour, each a loop over the laws of DOCK_LAWS. */
 static Suite *law_contract_suite(void)
 {
     const struct {

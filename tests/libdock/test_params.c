@@ -228,7 +228,8 @@ START_TEST(law_calls_errors)
     float v = 42.0f;
     ck_assert_int_eq(dock_law_default_params(DOCK_METHOD_PGCC, 0.1f, &p), DOCK_OK);
     ck_assert_int_eq(dock_law_param_table((dock_method_t)0, &table, &count), DOCK_E_UNKNOWN_METHOD);
-    ck_assert_int_eq(dock_law_param_table((dock_method_t)8, &table, &count), DOCK_E_UNKNOWN_METHOD);
+    ck_assert_int_eq(dock_law_param_table((dock_method_t)(DOCK_METHOD_COUNT + 1), &table, &count),
+                     DOCK_E_UNKNOWN_METHOD);
     ck_assert_int_eq(dock_law_param_table(DOCK_METHOD_PGCC, NULL, &count), DOCK_E_NULL);
     ck_assert_int_eq(dock_law_param_table(DOCK_METHOD_PGCC, &table, NULL), DOCK_E_NULL);
     ck_assert(table == (const dock_param_desc_t *)&p);

@@ -1,6 +1,6 @@
 /**
  * @file dock_law.h
- * @brief Dispatcher over the seven docking guidance laws: one method id, a tagged union of the
+ * @brief Dispatcher over the docking guidance laws: one method id, a tagged union of the
  *        laws' parameters and one of their states, and the common validate / init / reset / step
  *        calls that forward to the law selected by the tag.
  *
@@ -18,6 +18,7 @@
 #ifndef LIBDOCK_DOCK_LAW_H
 #define LIBDOCK_DOCK_LAW_H
 
+#include "libdock/alos_entry.h"
 #include "libdock/cross_track.h"
 #include "libdock/dock_types.h"
 #include "libdock/fuzzy.h"
@@ -47,7 +48,8 @@ extern "C" {
     X(4, FUZZY, fuzzy, "fuzzy")                      /* survey III-D */                                                \
     X(5, TOUCHDOWN, touchdown, "touchdown")          /* survey III-E */                                                \
     X(6, SIDESLIP, sideslip, "sideslip")             /* survey III-F */                                                \
-    X(7, SLIDING_PATH, sliding_path, "sliding-path") /* survey III-G */
+    X(7, SLIDING_PATH, sliding_path, "sliding-path") /* survey III-G */                                                \
+    X(8, ALOS_ENTRY, alos_entry, "alos-entry")       /* ours: docs/alos-entry.md */
 
 /* Generators of the declarations below (one use each). */
 #define DOCK_LAW_ENUM_ROW_(id, tag, prefix, name)   DOCK_METHOD_##tag = (id),

@@ -33,7 +33,7 @@ typedef enum {
 #define DOCK_FLAG_INPUT_INVALID         (1u << 0) /**< step rejected the input: outputs are the safe hold values */
 #define DOCK_FLAG_INTEGRATOR_LIMITED    (1u << 1) /**< an integrator (PID or ILOS) is held at its anti-windup limit */
 #define DOCK_FLAG_OUTPUT_SATURATED      (1u << 2) /**< a heading correction or speed reference hit its limit */
-#define DOCK_FLAG_CRAB_LIMITED          (1u << 3) /**< the crab angle was clamped to +-90 deg */
+#define DOCK_FLAG_CRAB_LIMITED          (1u << 3) /**< crab angle clamped (PGCC: +-90 deg; ALOS entry: its limit) */
 #define DOCK_FLAG_CURRENT_EXCEEDS_SPEED (1u << 4) /**< |current| >= docking speed: the law cannot hold the path */
 #define DOCK_FLAG_MODE_CHANGED          (1u << 5) /**< the law changed phase during this step */
 #define DOCK_FLAG_PAST_STATION          (1u << 6) /**< the vehicle is at or beyond the station centre (x >= 0) */
@@ -52,6 +52,8 @@ typedef enum {
     DOCK_MODE_SP_APPROACH = 30,       /**< sliding path: ILOS on the approach path offset by y_a */
     DOCK_MODE_SP_SLIDE_ILOS = 31,     /**< sliding path: ILOS on the sliding path */
     DOCK_MODE_SP_SLIDE_SRG = 32,      /**< sliding path: speed-regulated guidance, heading 0 */
+    DOCK_MODE_AE_APPROACH = 60,       /**< ALOS entry: ALOS on the entry line, managed surge */
+    DOCK_MODE_AE_INSIDE = 61,         /**< ALOS entry: the nose past the mouth plane (line and estimate frozen) */
     DOCK_MODE_FUZZY_SECTION_BASE = 40 /**< fuzzy: 40 + k when section k (1..15) fires most */
 } dock_mode_t;
 

@@ -1,12 +1,13 @@
 /**
  * @file libdock.h
- * @brief Umbrella header: every public libdock header (common types, shared modules, the seven
- *        guidance laws, the dispatcher and the parameter tables). `#include <libdock/libdock.h>` and link
+ * @brief Umbrella header: every public libdock header (common types, shared modules, the guidance
+ *        laws, the dispatcher and the parameter tables). `#include <libdock/libdock.h>` and link
  * libdock::libdock.
  */
 #ifndef LIBDOCK_LIBDOCK_H
 #define LIBDOCK_LIBDOCK_H
 
+#include "libdock/alos_entry.h"
 #include "libdock/cross_track.h"
 #include "libdock/dock_angle.h"
 #include "libdock/dock_common.h"
