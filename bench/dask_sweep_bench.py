@@ -7,9 +7,10 @@ cluster (docs/distributed.md, "Measured here"). Prints its figures; not a timed 
 
 Each program runs the request into a fresh directory, one after the other (dock-sweep first,
 then the Dask path; with --pairs P the pairs alternate the order, A B, B A, ...), with N = the
-machine's cores threads / worker processes. The request
-(default: levels 1,2,3, all 7 methods, the protocol's 9 x 9 grid, 2 trials, start -300,0,0: 3,402
-runs, about 35 s on 2 idle cores) is large enough that the Dask path's fixed cost (about 2.4 s
+machine's cores threads / worker processes. The request (default: levels 1,2,3, every method
+(3,402 runs with the survey's seven, 3,888 with the eight), the protocol's 9 x 9 grid, 2 trials,
+start -300,0,0; about 35 s on 2 idle cores for the seven) is large enough that the Dask path's
+fixed cost (about 2.4 s
 wall and 2.2 CPU s to start Python and the cluster and to close it, measured on an 18-run sweep)
 and its last batches are a few per cent of the whole. Figures per program: wall time of the whole
 process (start to exit, cluster start included), runs/s over that wall time, the program's own
@@ -33,6 +34,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests", "dask"))
 
 from conftest import load_results  # noqa: E402  (the tests' independent results parser)
+from libdock_tools.constants import METHOD_NAMES  # noqa: E402
 
 
 def machine():
@@ -73,7 +75,7 @@ def main(argv=None):
     a = p.parse_args(argv)
     request = ["--levels", "1,2,3", "--methods", "all", "--grid", "protocol", "--trials", str(a.trials),
                "--start", "-300,0,0", "--quiet", "--jobs", str(a.jobs)]
-    runs = 3 * 7 * 81 * a.trials
+    runs = 3 * len(METHOD_NAMES) * 81 * a.trials
     load0 = os.getloadavg()
     figures = {"threads": [], "dask": []}
     orders = []
@@ -93,7 +95,8 @@ def main(argv=None):
                 load_results(os.path.join(tmp, "dask", "results.lcmlog"))
     load1 = os.getloadavg()
     print(f"machine: {machine()}; load average {load0[0]:.2f} before, {load1[0]:.2f} after")
-    print(f"request: levels 1,2,3 x 7 methods x 9 x 9 currents x {a.trials} trial(s), start -300,0,0: {runs} runs; "
+    print(f"request: levels 1,2,3 x {len(METHOD_NAMES)} methods x 9 x 9 currents x {a.trials} trial(s), start -300,0,0: "
+          f"{runs} runs; "
           f"{a.jobs} threads / worker processes; {a.pairs} pair(s), orders: "
           f"{'; '.join(', '.join(o) for o in orders)}")
     print(f"{'median':22} {'wall s':>8} {'runs/s':>8} {'own runs/s':>11} {'cpu s':>8}")

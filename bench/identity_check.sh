@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Bit-identity check of the SIL's outputs between two builds (a refactor must not change them).
 #   bash bench/identity_check.sh BUILD_A BUILD_B [WORK_DIR]
-# Runs, with each build's dock-sim and dock-sweep:
-#   - 21 single runs with an event log (--zero-wall-time): every method at Levels 1, 2 and 3 on
+# Runs, with each build's dock-sim and dock-sweep, for the methods both builds have (the names
+# each dock-sim lists for an unknown method, from its libdock's table of the laws):
+#   - three single runs per method with an event log (--zero-wall-time), at Levels 1, 2 and 3 on
 #     currents chosen to cross the funnel in different ways (docked, rim hits, misses);
-#   - one small sweep (3 levels x 7 methods x 2 x 2 currents x 1 trial, start -60,0,0);
+#   - one small sweep (3 levels x those methods x 2 x 2 currents x 1 trial, start -60,0,0);
 # and compares the logs byte for byte, and the sweep's results event by event with wall_time_s
 # zeroed (a sweep's results carry real wall times). Prints one line per file; exit 0 when every
 # file is identical, 1 otherwise.
@@ -23,10 +24,25 @@ runs=(
   "sideslip 2 0.3,0.3 2"       "sliding-path 2 0.1,-0.2 3" "pure-pursuit 3 0.0,0.2 4"
   "pgcc 3 0.4,0.0 5"           "cross-track 3 -0.2,-0.2 6" "fuzzy 3 0.2,0.1 7"
   "touchdown 3 0.1,0.4 8"      "sideslip 3 -0.3,-0.1 9"   "sliding-path 3 0.4,-0.3 0"
+  "alos-entry 1 0.2,0.3 1"     "alos-entry 2 -0.3,0.2 2"  "alos-entry 3 0.4,0.1 3"
 )
+# The method names of a build: dock-sim's usage error for an unknown method lists them.
+methods_of() {
+  "$1/sil/dock-sim" --method '?' 2>&1 | sed -n 's/.*(valid: \(.*\))$/\1/p' | head -n 1
+}
+read -r -a methods_a <<<"$(methods_of "$a")"
+read -r -a methods_b <<<"$(methods_of "$b")"
+common=()
+for m in "${methods_a[@]}"; do
+  for n in "${methods_b[@]}"; do [ "$m" = "$n" ] && common+=("$m"); done
+done
+[ "${#common[@]}" -gt 0 ] || { echo "identity_check: no method common to both builds" >&2; exit 2; }
+echo "methods of both builds: ${common[*]}"
+has_method() { local m; for m in "${common[@]}"; do [ "$m" = "$1" ] && return 0; done; return 1; }
 fail=0
 for spec in "${runs[@]}"; do
   read -r m l c t <<<"$spec"
+  has_method "$m" || continue
   name="$m-L$l-$c-t$t.lcmlog"
   for side in a b; do
     bin="$([ "$side" = a ] && echo "$a" || echo "$b")/sil/dock-sim"
@@ -39,7 +55,7 @@ done
 for side in a b; do
   bin="$([ "$side" = a ] && echo "$a" || echo "$b")/sil/dock-sweep"
   rm -rf "$work/$side/sweep"
-  "$bin" --out "$work/$side/sweep" --levels 1,2,3 --methods all --grid -0.3,0.3 --trials 1 \
+  "$bin" --out "$work/$side/sweep" --levels 1,2,3 --methods "$(IFS=,; echo "${common[*]}")" --grid -0.3,0.3 --trials 1 \
     --start -60,0,0 --quiet >/dev/null
 done
 if cmp -s "$work/a/sweep/manifest.json" "$work/b/sweep/manifest.json"; then

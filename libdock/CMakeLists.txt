@@ -10,11 +10,22 @@ set(LIBDOCK_C_WARNINGS
   -Wall -Wextra -Wpedantic -Werror -Wconversion -Wshadow -Wdouble-promotion
   -Wfloat-equal -Wstrict-prototypes)
 
-# One module per file pair: src/<m>.c + include/libdock/<m>.h. dock_law_core.c (the functions
-# every law has in the same form, generated from DOCK_LAWS) has no header of its own.
+# One module per file pair: src/<m>.c + include/libdock/<m>.h: the shared modules, then every law
+# of the table of the laws (DOCK_LAWS in dock_law.h, read by cmake/LibdockLaws.cmake), then the
+# dispatcher. dock_law_core.c (the functions every law has in the same form, generated from
+# DOCK_LAWS) has no header of its own. The umbrella header must include every law's header.
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/LibdockLaws.cmake")
+libdock_read_laws("${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_law.h" LIBDOCK_LAWS LIBDOCK_LAW_NAMES)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h" _libdock_umbrella)
+foreach(_law IN LISTS LIBDOCK_LAWS)
+  string(FIND "${_libdock_umbrella}" "#include \"libdock/${_law}.h\"" _at)
+  if(_at EQUAL -1)
+    message(FATAL_ERROR "libdock/include/libdock/libdock.h does not include libdock/${_law}.h (a law of DOCK_LAWS)")
+  endif()
+endforeach()
 set(LIBDOCK_MODULES
   dock_common dock_angle dock_pid dock_ilos dock_hysteresis dock_fuzzy_tables dock_params
-  pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path alos_entry
+  ${LIBDOCK_LAWS}
   dock_law)
 set(LIBDOCK_SOURCES src/dock_law_core.c)
 set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h"

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Scoring benchmark (same as `dock-tools bench-score`): synthesises an 85,050-run results log and
-times reading + scoring it. Run with the project venv: .venv/bin/python tools/bench_score.py"""
+"""Scoring benchmark (same as `dock-tools bench-score`): synthesises a full-study results log (every
+method of the table: 97,200 runs) and times reading + scoring it. Run with the project venv: .venv/bin/python tools/bench_score.py"""
 
 import sys
 

@@ -36,9 +36,7 @@ struct Line {
 
 void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
-    app.add_option("--method", l->method,
-                   "guidance law: pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path (required)")
-        ->type_name("NAME");
+    app.add_option("--method", l->method, "guidance law: " + sil::method_names() + " (required)")->type_name("NAME");
     app.add_option("--level", l->level, "benchmark level 1, 2 or 3")->check(CLI::Range(1, 3))->capture_default_str();
     app.add_option("--current", l->current, "ocean current in the station frame, m/s")
         ->type_name("U,V")

@@ -48,16 +48,16 @@ void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
     app.add_option("--out", l->out, "results directory (created when missing)")->required()->type_name("DIR");
     auto* full = app.add_flag("--full", l->full,
-                              "the survey's protocol: levels 1,2,3, all 7 methods, 9x9 grid -0.4..0.4 step 0.1 m/s, "
-                              "50 trials, start -300,0,0 (85,050 runs)");
+                              "the survey's protocol: levels 1,2,3, all " + std::to_string(method_count()) +
+                                  " methods, 9x9 grid -0.4..0.4 step 0.1 m/s, 50 trials, start -300,0,0 (" +
+                                  std::to_string(protocol_request().run_count()) + " runs)");
     std::vector<CLI::Option*> request;
     request.push_back(
         app.add_option("--trials", l->trials, "trials per (level, method, current)")->check(CLI::Range(1, 2147483647)));
     request.push_back(
         app.add_option("--levels", l->levels, "benchmark levels, e.g. 1,2,3 (default 1,2,3)")->type_name("LIST"));
     request.push_back(app.add_option("--methods", l->methods,
-                                     "method names, e.g. pure-pursuit,pgcc, or 'all' (default): pure-pursuit pgcc "
-                                     "cross-track fuzzy touchdown sideslip sliding-path")
+                                     "method names, e.g. pure-pursuit,pgcc, or 'all' (default): " + method_names())
                           ->type_name("LIST|all"));
     request.push_back(app.add_option("--grid,--currents", l->grid,
                                      "both axes of the current grid: LO:HI:STEP, a list a,b,c, or 'protocol' "

@@ -13,7 +13,7 @@ namespace sil {
 
 /// Everything that defines a run. A scenario is data: dock-sim and dock-sweep build one of these.
 struct RunSpec {
-    int method_id = 0;                     ///< dock_method_t (libdock/include/libdock/dock_law.h), 1..7
+    int method_id = 0;                     ///< dock_method_t (libdock/include/libdock/dock_law.h), 1..method_count()
     int level = 1;                         ///< benchmark level 1, 2 or 3 (docs/conventions.md)
     double current_x_mps = 0.0;            ///< ocean current in {D}, x [m/s]
     double current_y_mps = 0.0;            ///< ocean current in {D}, y [m/s]

@@ -7,6 +7,7 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 
@@ -20,7 +21,9 @@ double run_time_limit_bound_s(const RunSpec& spec) {
 
 void check_run_spec(const RunSpec& s) {
     const auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
-    if (s.method_id < 1 || s.method_id > 7) bad("method id must be 1..7 (got " + std::to_string(s.method_id) + ")");
+    if (s.method_id < 1 || s.method_id > method_count()) {
+        bad("method id must be " + method_id_range() + " (got " + std::to_string(s.method_id) + ")");
+    }
     if (s.level < 1 || s.level > 3) bad("level must be 1, 2 or 3 (got " + std::to_string(s.level) + ")");
     if (!(std::isfinite(s.current_x_mps) && std::isfinite(s.current_y_mps)) || std::fabs(s.current_x_mps) > 5.0 ||
         std::fabs(s.current_y_mps) > 5.0) {

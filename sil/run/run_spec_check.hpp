@@ -36,8 +36,8 @@ constexpr double kMaxStartXM = kMouthPlaneXM - 0.5 - 0.5 * kVehicleLengthM - 0.5
 /// docking speed. Requires a spec that passed check_run_spec's other rules.
 double run_time_limit_bound_s(const RunSpec& spec);
 
-/// Checks a spec: method 1..7, level 1..3, finite currents within +-5 m/s, current index -1 or
-/// 0..32767, trial >= 0, finite start within 5 km with x <= run_caps::kMaxStartXM, heading within
+/// Checks a spec: method 1..method_count() (libdock's table of the laws), level 1..3, finite currents within +-5 m/s,
+/// current index -1 or 0..32767, trial >= 0, finite start within 5 km with x <= run_caps::kMaxStartXM, heading within
 /// +-180 deg, docking speed 0 (the level's) or kMinDockSpeedMps..kMaxDockSpeedMps, time limit 0
 /// (automatic) or > 0, and the resulting limit <= run_caps::kMaxSimTimeS; station estimate
 /// "fixes", "fixes-gated" or "filtered". Throws std::invalid_argument naming the field and its allowed range.

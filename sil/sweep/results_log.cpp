@@ -71,7 +71,7 @@ std::string check_result_fields(const dock::run_result_t& r) {
     try {
         name = method_name(r.method_id);
     } catch (const std::invalid_argument&) {
-        return "method id " + std::to_string(r.method_id) + " is not 1..7";
+        return "method id " + std::to_string(r.method_id) + " is not " + method_id_range();
     }
     if (r.method != name)
         return "method name '" + printable(r.method) + "' is not that of method id " + std::to_string(r.method_id);

@@ -28,7 +28,7 @@ constexpr std::int32_t kMaxDataBytes = 1 << 20;  ///< a longer payload is a dama
 }  // namespace results_log
 
 /// The checks every result read back must pass by itself: schema_version 2; level 1..3; method id
-/// 1..7 with its libdock name; outcome code 0..5 with its name; crossing flags 0 or 1, docked =>
+/// 1..method_count() with its libdock name; outcome code 0..5 with its name; crossing flags 0 or 1, docked =>
 /// both crossed, throat crossed => mouth crossed, a section not crossed has all its fields 0;
 /// every double finite; trial >= 0, current index >= -1, contact steps >= 0; currents within
 /// +-5 m/s, start within 5 km, u_dock in (0, 1.5] m/s, time limit in (0, 36000] s, sim time >= 0,

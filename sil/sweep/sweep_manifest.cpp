@@ -180,7 +180,7 @@ SweepRequest parse_manifest(const std::string& text) {
     for (const json& v : array(doc, "levels"))
         r.levels.push_back(integer(v, "levels", 1, 3));
     for (const json& v : array(doc, "method_ids"))
-        r.method_ids.push_back(integer(v, "method_ids", 1, kSweepMethodCount));
+        r.method_ids.push_back(integer(v, "method_ids", 1, method_count()));
     const json& names = array(doc, "methods");
     if (names.size() != r.method_ids.size()) fail("methods and method_ids differ in length");
     for (std::size_t i = 0; i < names.size(); ++i) {

@@ -64,7 +64,7 @@ RunKey parse_run_key(const std::string& text) {
     long long v = 0;
     if (!parse_int(parts[0], 1, 3, &v)) throw std::invalid_argument("bad level in " + what);
     key.level = static_cast<int>(v);
-    if (parse_int(parts[1], 1, kSweepMethodCount, &v)) {
+    if (parse_int(parts[1], 1, method_count(), &v)) {
         key.method_id = static_cast<int>(v);
     } else {
         key.method_id = method_id(parts[1]);
@@ -94,7 +94,7 @@ std::vector<double> protocol_current_axis() {
 SweepRequest protocol_request() {
     SweepRequest r;
     r.levels = {1, 2, 3};
-    for (int m = 1; m <= kSweepMethodCount; ++m)
+    for (int m = 1; m <= method_count(); ++m)
         r.method_ids.push_back(m);
     r.currents_u_mps = protocol_current_axis();
     r.currents_v_mps = protocol_current_axis();

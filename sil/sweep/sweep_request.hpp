@@ -14,10 +14,7 @@
 
 namespace sil {
 
-/// Number of guidance methods (dock_method_t ids 1..kSweepMethodCount).
-constexpr int kSweepMethodCount = 7;
-
-/// Largest number of runs in one request: 2,000,000 (23.5 times the protocol's 85,050). Its
+/// Largest number of runs in one request: 2,000,000 (20.6 times the protocol's 97,200). Its
 /// results log is about 0.8 GB (393 bytes per event, measured) and its resume state 2 MB.
 constexpr std::size_t kMaxRunCount = 2000000;
 /// Largest number of points of the current grid (current_index is an int16 in run_result_t).
@@ -42,7 +39,7 @@ RunKey parse_run_key(const std::string& text);
 /// current_index = i_u * currents_v_mps.size() + i_v, u_c = currents_u_mps[i_u], v_c = currents_v_mps[i_v].
 struct SweepRequest {
     std::vector<int> levels;               ///< benchmark levels, each 1..3, no repeats
-    std::vector<int> method_ids;           ///< dock_method_t ids, each 1..7, no repeats
+    std::vector<int> method_ids;           ///< dock_method_t ids, each 1..method_count() (methods.hpp), no repeats
     std::vector<double> currents_u_mps;    ///< grid axis u_c (in {D}, x), ascending [m/s]
     std::vector<double> currents_v_mps;    ///< grid axis v_c (in {D}, y), ascending [m/s]
     int trials = 0;                        ///< trials per (level, method, current), >= 1
@@ -61,7 +58,8 @@ struct SweepRequest {
 };
 
 /// The survey's protocol (docs/conventions.md): 9 x 9 grid -0.4..0.4 step 0.1 on both axes,
-/// 50 trials, all 7 methods, levels 1, 2, 3, start (-300, 0, 0): 85,050 runs.
+/// 50 trials, every method of libdock's table, levels 1, 2, 3, start (-300, 0, 0): 81 x 50 x 3 =
+/// 12,150 runs per method (97,200 with the eight methods; the survey's seven made 85,050).
 SweepRequest protocol_request();
 /// The protocol's grid axis: -0.4, -0.3, ..., 0.4 [m/s].
 std::vector<double> protocol_current_axis();

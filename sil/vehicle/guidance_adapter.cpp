@@ -11,6 +11,7 @@
 #include "libdock/dock_law.h"  // C header with its own extern "C" guard
 #include "libdock/dock_params.h"
 #include "sil/pil/pil_session.hpp"
+#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 
@@ -89,7 +90,7 @@ GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl)
     impl_->config = config;
     if (config.method_id < DOCK_METHOD_FIRST || config.method_id > DOCK_METHOD_LAST) {
         throw std::invalid_argument("guidance: unknown method id " + std::to_string(config.method_id) +
-                                    " (valid: 1..7)");
+                                    " (valid: " + method_id_range() + ")");
     }
     if (!(std::isfinite(config.dt_s) && config.dt_s > 0.0)) {
         throw std::invalid_argument("guidance: dt_s must be finite and > 0");

@@ -21,7 +21,7 @@
 namespace sil {
 
 struct GuidanceConfig {
-    int method_id = 0;                     ///< dock_method_t 1..7
+    int method_id = 0;                     ///< dock_method_t, 1..method_count() (methods.hpp)
     double dt_s = 0.1;                     ///< guidance period (10 Hz) [s]
     double dock_speed_mps = 1.0;           ///< u_dock given to the law every step [m/s], > 0
     double yaw_rate_max_radps = 0.2;       ///< r_max of the low-level controller, given to the touchdown law [rad/s]

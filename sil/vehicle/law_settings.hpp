@@ -12,7 +12,7 @@ namespace sil {
 /// One law parameter set away from its default (a `--set METHOD.PARAM=VALUE`, resolved through
 /// libdock's parameter descriptor table).
 struct LawSetting {
-    int method_id = 0;        ///< dock_method_t 1..7
+    int method_id = 0;        ///< dock_method_t, 1..method_count() (methods.hpp)
     std::uint32_t index = 0;  ///< row of the method's parameter table (dock_law_param_table)
     float value = 0.0f;       ///< the value (a CHOICE parameter: the choice's number)
 };
@@ -28,7 +28,7 @@ struct LawParamInfo {
     std::vector<std::string> choices;  ///< CHOICE: the names of values 0, 1, ...
 };
 
-/// The parameter table of a method id 1..7; throws std::invalid_argument for another id.
+/// The parameter table of a method id 1..method_count(); throws std::invalid_argument for another id.
 std::vector<LawParamInfo> law_param_table(int method_id);
 
 /// Parses "METHOD.PARAM=VALUE" (a CHOICE parameter takes a choice name or its number). Throws

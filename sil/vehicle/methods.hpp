@@ -6,9 +6,15 @@
 
 namespace sil {
 
-/// Method name of an id 1..7 ("pure-pursuit", ...); throws std::invalid_argument otherwise.
+/// Number of methods: the rows of DOCK_LAWS, ids 1..method_count() (libdock's DOCK_METHOD_COUNT).
+int method_count();
+/// Method name of an id 1..method_count() ("pure-pursuit", ...); throws std::invalid_argument otherwise.
 std::string method_name(int method_id);
 /// Method id of a name (exact, case-sensitive); throws std::invalid_argument listing the valid names.
 int method_id(const std::string& name);
+/// Every method name in id order, joined by sep ("pure-pursuit pgcc ..."): for help texts and messages.
+std::string method_names(const std::string& sep = " ");
+/// "1..N" with N = method_count(): the valid ids, for messages.
+std::string method_id_range();
 
 }  // namespace sil

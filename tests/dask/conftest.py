@@ -16,14 +16,15 @@ import time
 import pytest
 
 from libdock_tools._lcm.dock import run_result_t
+from libdock_tools.constants import METHOD_NAMES
 
 BIN = os.environ.get("DOCK_SWEEP_BIN", "")
 needs_dock_sweep = pytest.mark.skipif(not BIN, reason="DOCK_SWEEP_BIN is not set (ctest sets it)")
 
-# The small request of the tests: 3 levels x 7 methods x 3 x 3 currents x 1 trial = 189 runs, from a
-# start 60 m before the station (short runs: about 10 ms each here).
+# The small request of the tests: 3 levels x every method (8: 216 runs) x 3 x 3 currents x 1 trial,
+# from a start 60 m before the station (short runs: about 10 ms each here).
 REQUEST = ["--levels", "1,2,3", "--methods", "all", "--grid", "-0.4:0.4:0.4", "--trials", "1", "--start", "-60,0,0"]
-TOTAL = 3 * 7 * 9 * 1
+TOTAL = 3 * len(METHOD_NAMES) * 9 * 1
 # A smaller one for the crash tests: Level 1, two methods, 3 x 3 currents, 1 trial = 18 runs.
 SMALL = ["--levels", "1", "--methods", "pure-pursuit,pgcc", "--grid", "-0.4:0.4:0.4", "--trials", "1",
          "--start", "-60,0,0"]

@@ -12,6 +12,7 @@ import pytest
 
 import libdock_sweep as nat
 from conftest import BIN, REQUEST, TOTAL, dock_sweep_cmd, load_results, needs_dock_sweep, run
+from libdock_tools.constants import METHOD_NAMES
 
 
 def line(*args):
@@ -53,11 +54,11 @@ def test_line_fields():
     assert (ln.out_dir, ln.jobs, ln.force_new, ln.quiet, ln.throttle_ms) == ("d", 3, True, True, 7)
     assert not ln.log_failures and ln.log_runs == []
     r = ln.request
-    assert r.run_count == TOTAL == 189            # 3 levels x 7 methods x (3 x 3) currents x 1 trial
-    assert r.levels == [1, 2, 3] and r.method_ids == [1, 2, 3, 4, 5, 6, 7] and r.trials == 1
+    assert r.run_count == TOTAL                   # 3 levels x every method x (3 x 3) currents x 1 trial
+    assert r.levels == [1, 2, 3] and r.method_ids == sorted(METHOD_NAMES) and r.trials == 1
     assert r.currents_u_mps == [-0.4, 0.0, 0.4] == r.currents_v_mps
     full = line("--full").request
-    assert full.run_count == 85050                # 3 x 7 x 81 x 50
+    assert full.run_count == 12150 * len(METHOD_NAMES)   # 3 x methods x 81 x 50
     assert line("--trials", "1", "--log-run", "2:sideslip:55:7").log_runs == ["2:sideslip:55:7"]
 
 

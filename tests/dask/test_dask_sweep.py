@@ -30,13 +30,13 @@ def test_local_cluster_gives_dock_sweeps_result_set(reference, tmp_path):
     assert load_results(out / "results.lcmlog") == ref                  # order and wall time ignored
     assert (out / "manifest.json").read_bytes() == (ref_dir / "manifest.json").read_bytes()
     last = r.stderr.strip().splitlines()[-1]
-    assert re.match(r"dock-tools sweep: 189/189 runs finished \(0 resumed, 189 run now\) in [0-9.]+ s wall, "
-                    r"[0-9.]+ runs/s, 2 Dask workers", last), last
-    assert re.search(r"^dock-tools sweep: 189/189 runs \(100\.0%\), [0-9.]+ runs/s, ETA 0s$", r.stderr, re.M)
+    assert re.match(rf"dock-tools sweep: {TOTAL}/{TOTAL} runs finished \(0 resumed, {TOTAL} run now\) in [0-9.]+ s "
+                    r"wall, [0-9.]+ runs/s, 2 Dask workers", last), last
+    assert re.search(rf"^dock-tools sweep: {TOTAL}/{TOTAL} runs \(100\.0%\), [0-9.]+ runs/s, ETA 0s$", r.stderr, re.M)
     # a finished sweep: nothing runs, no cluster is started, the log stays as it is
     before = (out / "results.lcmlog").read_bytes()
     r = run(driver_cmd(out, *REQUEST, "--quiet"))
-    assert r.returncode == 0 and "(189 resumed, 0 run now)" in r.stderr and "no workers needed" in r.stderr, r.stderr
+    assert r.returncode == 0 and f"({TOTAL} resumed, 0 run now)" in r.stderr and "no workers needed" in r.stderr, r.stderr
     assert (out / "results.lcmlog").read_bytes() == before
 
 
@@ -94,8 +94,8 @@ def test_worker_killed_mid_sweep_loses_only_its_batch(reference, tmp_path):
     lost = re.findall(r"worker tcp://127\.0\.0\.1:\d+ [a-z ]+ while it held (\d+) runs? from \S+: retrying them one "
                       r"at a time", err)
     # A worker holds one batch, except in the few milliseconds between two (then it loses none):
-    # one batch is ceil(189 / (4 x 2)) = 24 runs at most.
-    assert len(lost) <= 1 and all(1 <= int(n) <= 24 for n in lost), err
+    # one batch is ceil(TOTAL / (4 x 2)) runs at most (27 for the 216 runs).
+    assert len(lost) <= 1 and all(1 <= int(n) <= -(-TOTAL // 8) for n in lost), err
     assert load_results(out / "results.lcmlog") == ref   # no run lost, none twice
 
 

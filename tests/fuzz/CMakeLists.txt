@@ -11,25 +11,17 @@ add_test(NAME fuzz.build
   COMMAND ${LIBDOCK_BASH} "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" build "${PROJECT_SOURCE_DIR}" "${_fuzz_work}")
 set_tests_properties(fuzz.build PROPERTIES LABELS "fuzz" TIMEOUT 600 FIXTURES_SETUP libdock_fuzz_bin)
 
-# One run per law of the table of the laws (DOCK_LAWS in dock_law.h: X(id, TAG, prefix, "name")),
-# seeded with its id, and "any" (seeded with the first id past the table, an invalid id). The rows
-# must carry the ids 1, 2, ... in order (dock_law_core.c checks the same at compile time).
-file(READ "${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _law_h)
-string(REGEX MATCHALL "X\\([0-9]+, *[A-Z_]+, *[a-z_]+, *\"[a-z-]+\"\\)" _law_rows "${_law_h}")
+# One run per law of the table of the laws (DOCK_LAWS in dock_law.h, libdock/cmake/LibdockLaws.cmake),
+# seeded with its id, and "any" (seeded with the first id past the table, an invalid id).
+include("${PROJECT_SOURCE_DIR}/libdock/cmake/LibdockLaws.cmake")
+libdock_read_laws("${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _fuzz_prefixes _fuzz_names)
 set(_fuzz_runs "")
-set(_n_laws 0)
-foreach(_row IN LISTS _law_rows)
-  string(REGEX MATCH "X\\(([0-9]+), *[A-Z_]+, *[a-z_]+, *\"([a-z-]+)\"\\)" _m "${_row}")
-  math(EXPR _n_laws "${_n_laws} + 1")
-  if(NOT CMAKE_MATCH_1 EQUAL _n_laws)
-    message(FATAL_ERROR "tests/fuzz: row ${_n_laws} of DOCK_LAWS in dock_law.h has id ${CMAKE_MATCH_1}")
-  endif()
-  list(APPEND _fuzz_runs "${CMAKE_MATCH_2}:${CMAKE_MATCH_1}")
+set(_id 0)
+foreach(_name IN LISTS _fuzz_names)
+  math(EXPR _id "${_id} + 1")
+  list(APPEND _fuzz_runs "${_name}:${_id}")
 endforeach()
-if(_n_laws EQUAL 0)
-  message(FATAL_ERROR "tests/fuzz: read no law from DOCK_LAWS in dock_law.h")
-endif()
-math(EXPR _any_seed "${_n_laws} + 1")
+math(EXPR _any_seed "${_id} + 1")
 list(APPEND _fuzz_runs "any:${_any_seed}")
 foreach(_run IN LISTS _fuzz_runs)
   string(REPLACE ":" ";" _pair "${_run}")

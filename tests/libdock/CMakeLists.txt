@@ -11,10 +11,19 @@ function(libdock_add_check_test name)
   set_tests_properties(libdock.${name} PROPERTIES LABELS "libdock" TIMEOUT 300 ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
 endfunction()
 
-# One suite per module, then the system-level suites: the dispatcher, the contract every law keeps
-# (run over the seven method ids), every public function's error paths, the closed-loop test.
-foreach(_t common angle pid ilos hysteresis pure_pursuit pgcc cross_track touchdown
-           fuzzy_tables fuzzy sideslip sliding_path alos_entry params dock_law law_contract api_errors closed_loop)
+# One suite per module: the shared modules, every law of the table of the laws (DOCK_LAWS,
+# libdock/cmake/LibdockLaws.cmake: each law must have its tests/libdock/test_<law>.c), then the
+# system-level suites: the dispatcher, the contract every law keeps (run over every method id), every
+# public function's error paths, the closed-loop test.
+include("${PROJECT_SOURCE_DIR}/libdock/cmake/LibdockLaws.cmake")
+libdock_read_laws("${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _test_laws _test_law_names)
+foreach(_law IN LISTS _test_laws)
+  if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_${_law}.c")
+    message(FATAL_ERROR "tests/libdock: the law ${_law} of DOCK_LAWS has no suite test_${_law}.c")
+  endif()
+endforeach()
+foreach(_t common angle pid ilos hysteresis fuzzy_tables ${_test_laws} params dock_law law_contract api_errors
+           closed_loop)
   libdock_add_check_test(test_${_t} test_${_t}.c)
 endforeach()
 target_include_directories(test_closed_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

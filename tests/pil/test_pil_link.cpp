@@ -155,10 +155,11 @@ END_TEST
 START_TEST(test_laws_on_target)
 {
     // Each law on the emulated Cortex-M4F and on the host, the same 400 inputs.
-    const char* names[] = {"pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path"};
     int total_identical = 0;
     int total = 0;
     for (int m = DOCK_METHOD_FIRST; m <= DOCK_METHOD_LAST; ++m) {
+        const char* name = "?";
+        ck_assert_int_eq(dock_method_name(static_cast<dock_method_t>(m), &name), DOCK_OK);
         sil::PilLink link(endpoint());
         dock_law_params_t params{};
         ck_assert_int_eq(dock_law_default_params(static_cast<dock_method_t>(m), 0.1f, &params), DOCK_OK);
@@ -179,12 +180,12 @@ START_TEST(test_laws_on_target)
             dock_output_t out{};
             const dock_status_t st = dock_law_step(&state, &params, &din, &out);
             ck_assert_int_eq(r.status, st);
-            ck_assert_msg(r.mode == out.mode && r.flags == out.flags, "%s step %d: mode/flags %d/%u vs %d/%u",
-                          names[m - 1], k, r.mode, r.flags, out.mode, out.flags);
+            ck_assert_msg(r.mode == out.mode && r.flags == out.flags, "%s step %d: mode/flags %d/%u vs %d/%u", name, k,
+                          r.mode, r.flags, out.mode, out.flags);
             const double dh = std::fabs(static_cast<double>(r.heading_ref_rad) - out.heading_ref_rad);
             const double du = std::fabs(static_cast<double>(r.surge_ref_mps) - out.surge_ref_mps);
-            ck_assert_msg(dh <= 1e-5 && du <= 1e-5, "%s step %d: heading %.9g vs %.9g, surge %.9g vs %.9g",
-                          names[m - 1], k, r.heading_ref_rad, out.heading_ref_rad, r.surge_ref_mps, out.surge_ref_mps);
+            ck_assert_msg(dh <= 1e-5 && du <= 1e-5, "%s step %d: heading %.9g vs %.9g, surge %.9g vs %.9g", name, k,
+                          r.heading_ref_rad, out.heading_ref_rad, r.surge_ref_mps, out.surge_ref_mps);
             max_dh = std::max(max_dh, dh);
             max_du = std::max(max_du, du);
             max_ulp = std::max(max_ulp, pil_test::ulp_distance(r.heading_ref_rad, out.heading_ref_rad));
@@ -202,8 +203,8 @@ START_TEST(test_laws_on_target)
         ck_assert_double_gt(ins_min, 50.0);
         std::printf("  %-12s %d/%d steps bit-identical, max |d heading| %.3g rad (%lld ulp), max |d surge| %.3g m/s; "
                     "instructions/step mean %.0f min %.0f max %.0f; stack: step %u B, high-water %u B\n",
-                    names[m - 1], identical, n, max_dh, static_cast<long long>(max_ulp), max_du, ins_sum / n, ins_min,
-                    ins_max, stack_step, stack_max);
+                    name, identical, n, max_dh, static_cast<long long>(max_ulp), max_du, ins_sum / n, ins_min, ins_max,
+                    stack_step, stack_max);
         total_identical += identical;
         total += n;
     }

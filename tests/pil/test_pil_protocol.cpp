@@ -429,7 +429,7 @@ START_TEST(test_loopback_hello)
     ck_assert_uint_eq(h.max_payload, PIL_MAX_PAYLOAD);
     ck_assert_uint_eq(h.core_clock_hz, 1234567u);
     ck_assert_uint_eq(h.counter_kind, PIL_COUNTER_SYSTICK_TICKS);
-    ck_assert_uint_eq(h.method_count, 7);
+    ck_assert_uint_eq(h.method_count, DOCK_METHOD_COUNT);
     ck_assert_uint_eq(h.counter_overhead, 100); // two reads 100 counts apart at init
     ck_assert_uint_eq(h.stack_bytes, 2048);
     ck_assert_uint_eq(h.stack_max_used, 296);
@@ -523,7 +523,8 @@ START_TEST(test_loopback_refusals)
     Bytes bad_len = cfg;
     bad_len[1] = 3; // says 3 pairs, carries 2
     expect_error(lb.one(PIL_MSG_CONFIG, seq++, bad_len), PIL_ERR_LENGTH, "pair count");
-    expect_error(lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(9, rows)), PIL_ERR_CONFIG, "method 9");
+    expect_error(lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(DOCK_METHOD_COUNT + 1, rows)), PIL_ERR_CONFIG,
+                 "method past the table");
     expect_error(lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(DOCK_METHOD_PURE_PURSUIT, {rows[0]})),
                  PIL_ERR_CONFIG, "a row missing");
     expect_error(lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(DOCK_METHOD_PURE_PURSUIT, {rows[0], rows[0]})),

@@ -29,6 +29,7 @@
 #include "sil/run/outcome.hpp"
 #include "sil/run/run.hpp"
 #include "sil/vehicle/guidance_adapter.hpp"
+#include "sil/vehicle/methods.hpp"
 
 #include <check.h>
 
@@ -165,7 +166,7 @@ const char* g_group = nullptr;
 START_TEST(test_level1)
 {
     std::vector<Case> cases;
-    for (int m = 1; m <= 7; ++m) {
+    for (int m = 1; m <= sil::method_count(); ++m) {
         cases.push_back({m, 1, 0.0, 0.0, 0});
         cases.push_back({m, 1, 0.0, 0.3, 0});
     }
@@ -176,7 +177,7 @@ END_TEST
 START_TEST(test_level2)
 {
     std::vector<Case> cases;
-    for (int m = 1; m <= 7; ++m) {
+    for (int m = 1; m <= sil::method_count(); ++m) {
         cases.push_back({m, 2, 0.2, -0.2, 0});
     }
     cases.push_back({3, 2, -0.1, 0.3, 1});

@@ -13,9 +13,9 @@ import pytest
 matplotlib.use("Agg")
 
 from libdock_tools._lcm import dock  # noqa: E402
+from libdock_tools.constants import METHOD_NAMES  # noqa: E402
 
-METHODS = {1: "pure-pursuit", 2: "pgcc", 3: "cross-track", 4: "fuzzy", 5: "touchdown", 6: "sideslip",
-           7: "sliding-path"}
+METHODS = dict(METHOD_NAMES)  # libdock's table, as the tools hold it (checked by test_constants.py)
 OUTCOMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
 
 

@@ -36,8 +36,20 @@ def test_outcomes_match_run_result_lcm():
 
 
 def test_full_study_size():
-    # 9 x 9 currents x 50 trials x 7 methods x 3 levels = 81 x 50 x 21 = 85,050
-    assert constants.FULL_STUDY_RUNS == 85050
+    # 9 x 9 currents x 50 trials x 3 levels = 12,150 runs per method (8 methods: 97,200)
+    assert constants.FULL_STUDY_RUNS == 12150 * len(constants.METHOD_NAMES)
+
+
+def test_survey_methods_are_the_first_rows():
+    # the survey's seven (Section III) are the first rows of the table, in the survey's order; any
+    # later row is ours and is labelled so
+    n = len(constants.SURVEY_METHODS)
+    assert n == 7
+    assert [constants.METHOD_NAMES[i + 1] for i in range(n)] == list(constants.SURVEY_METHODS)
+    assert all(constants.method_origin(i) == "survey" for i in range(1, n + 1))
+    ours = [m for m in constants.METHOD_NAMES if m > n]
+    assert [constants.method_label(m) for m in ours] == [constants.METHOD_NAMES[m] + " (ours)" for m in ours]
+    assert constants.method_label(8) == "alos-entry (ours)"
 
 
 def test_outcomes_match_outcome_hpp():

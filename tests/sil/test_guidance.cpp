@@ -37,9 +37,19 @@ bool throws_invalid(const sil::GuidanceConfig& c) {
 }  // namespace
 
 START_TEST(test_names) {
-    const char* names[] = {"pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path"};
-    for (int id = 1; id <= 7; ++id) {
-        ck_assert_str_eq(sil::method_name(id).c_str(), names[id - 1]);
+    // the stable names and ids (docs/design.md), written out here as the reference
+    const char* names[] = {"pure-pursuit", "pgcc",     "cross-track",  "fuzzy",
+                           "touchdown",    "sideslip", "sliding-path", "alos-entry"};
+    ck_assert_int_eq(sil::method_count(), 8);
+    const std::string all = sil::method_names();
+    const std::string range = sil::method_id_range();
+    ck_assert_str_eq(all.c_str(), "pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path alos-entry");
+    ck_assert_str_eq(range.c_str(), "1..8");
+    const std::string listed = sil::method_names(",");
+    ck_assert_str_eq(listed.c_str(), "pure-pursuit,pgcc,cross-track,fuzzy,touchdown,sideslip,sliding-path,alos-entry");
+    for (int id = 1; id <= 8; ++id) {
+        const std::string name = sil::method_name(id);
+        ck_assert_str_eq(name.c_str(), names[id - 1]);
         ck_assert_int_eq(sil::method_id(names[id - 1]), id);
     }
     bool threw = false;
@@ -51,7 +61,7 @@ START_TEST(test_names) {
     ck_assert(threw);
     threw = false;
     try {
-        sil::method_name(8);
+        sil::method_name(sil::method_count() + 1);
     } catch (const std::invalid_argument&) {
         threw = true;
     }
@@ -67,7 +77,7 @@ START_TEST(test_bad_config) {
     b.method_id = 0;
     ck_assert(throws_invalid(b));
     b = c;
-    b.method_id = 8;
+    b.method_id = sil::method_count() + 1;
     ck_assert(throws_invalid(b));
     b = c;
     b.dt_s = 0.0;
@@ -117,7 +127,7 @@ START_TEST(test_pure_pursuit_path) {
     ck_assert_double_eq_tol(r.surge_ref_mps, 0.7, 1e-6);
     ck_assert_int_eq(r.flags & 1, 0);  // DOCK_FLAG_INPUT_INVALID clear
     // every law steers straight on the axis with no current
-    for (int m = 1; m <= 7; ++m) {
+    for (int m = 1; m <= sil::method_count(); ++m) {
         sil::GuidanceConfig cm;
         cm.method_id = m;
         sil::GuidanceAdapter gm(cm);

@@ -28,6 +28,7 @@
 #include "sil/run/run_recorder.hpp"
 #include "sil/run/scenario.hpp"
 #include "sil/sensing/seed.hpp"
+#include "sil/vehicle/methods.hpp"
 
 #include <check.h>  // last: its macros clash with <fstream> when included before it
 
@@ -116,7 +117,7 @@ END_TEST
 
 // Every law docks at least one Level 1 run with no current (trials 0..2).
 START_TEST(test_every_law_docks) {
-    for (int m = 1; m <= 7; ++m) {
+    for (int m = 1; m <= sil::method_count(); ++m) {
         bool docked = false;
         std::string seen;
         for (int trial = 0; trial < 3 && !docked; ++trial) {
@@ -368,7 +369,7 @@ START_TEST(test_bad_specs) {
         void (*edit)(sil::RunSpec&);
     } cases[] = {
         {"method 0", [](sil::RunSpec& s) { s.method_id = 0; }},
-        {"method 8", [](sil::RunSpec& s) { s.method_id = 8; }},
+        {"method past the table", [](sil::RunSpec& s) { s.method_id = sil::method_count() + 1; }},
         {"level 4", [](sil::RunSpec& s) { s.level = 4; }},
         {"NaN current", [](sil::RunSpec& s) { s.current_x_mps = NAN; }},
         {"negative trial", [](sil::RunSpec& s) { s.trial = -1; }},

@@ -213,14 +213,15 @@ int run_cli(std::vector<std::string> args, const sil::RunFunction& run = fake_ru
 // ---- names and keys -------------------------------------------------------------------------
 
 START_TEST(test_method_names) {
-    // design.md: ids 1..7 in the order below.
-    const char* names[] = {"pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path"};
-    for (int id = 1; id <= 7; ++id) {
+    // design.md: ids 1..8 in the order below (the survey's seven, then ours).
+    const char* names[] = {"pure-pursuit", "pgcc",     "cross-track",  "fuzzy",
+                           "touchdown",    "sideslip", "sliding-path", "alos-entry"};
+    for (int id = 1; id <= 8; ++id) {
         const std::string name = sil::method_name(id);
         ck_assert_str_eq(name.c_str(), names[id - 1]);
         ck_assert_int_eq(sil::method_id(names[id - 1]), id);
     }
-    for (int bad : {0, 8, -1}) {
+    for (int bad : {0, sil::method_count() + 1, -1}) {
         bool threw = false;
         try {
             sil::method_name(bad);
@@ -246,8 +247,9 @@ START_TEST(test_run_key_parse) {
     const std::string text = sil::to_string(RunKey{2, 7, 80, 49});
     ck_assert_str_eq(text.c_str(), "2:sliding-path:80:49");
     ck_assert(sil::parse_run_key(sil::to_string(RunKey{2, 7, 80, 49})) == (RunKey{2, 7, 80, 49}));
+    const std::string past = "1:" + std::to_string(sil::method_count() + 1) + ":0:0";  // an id past the table
     const char* bad[] = {"3:pgcc:40",   "4:pgcc:0:0", "0:pgcc:0:0", "1:nope:0:0",
-                         "1:pgcc:-1:0", "1:pgcc:0:x", "",           "1:8:0:0"};
+                         "1:pgcc:-1:0", "1:pgcc:0:x", "",           past.c_str()};
     for (const char* b : bad) {
         bool threw = false;
         try {
@@ -305,10 +307,12 @@ END_TEST
 
 START_TEST(test_protocol_count) {
     SweepRequest p = sil::protocol_request();
-    // 9 x 9 currents x 50 trials x 7 methods x 3 levels = 81 * 50 * 7 * 3 = 4050 * 21 = 85,050.
+    // 9 x 9 currents x 50 trials x 3 levels = 12,150 runs per method, every method of the table
+    // (97,200 with the eight methods).
     ck_assert_int_eq(p.grid_size(), 81);
-    ck_assert_int_eq(p.run_count(), 85050);
-    ck_assert_int_eq(sil::WorkList(p).size(), 85050);
+    ck_assert_int_eq(static_cast<int>(p.method_ids.size()), sil::method_count());
+    ck_assert_int_eq(p.run_count(), 12150 * sil::method_count());
+    ck_assert_int_eq(sil::WorkList(p).size(), 12150 * sil::method_count());
     ck_assert(p.start_x_m == -300.0 && p.start_y_m == 0.0 && p.start_heading_rad == 0.0);
 }
 END_TEST
@@ -417,7 +421,7 @@ START_TEST(test_request_validation) {
     ck_assert_int_eq(far.size(), 72);
     r.start_x_m = -5001.0;
     rejects(r, "start beyond 5 km");
-    // the run count cap: the default request with 1,000,000 trials is 3 * 7 * 81 * 1e6 runs
+    // the run count cap: the default request with 1,000,000 trials is 3 * methods * 81 * 1e6 runs
     r = sil::protocol_request();
     r.trials = 1000000;
     std::string msg;
@@ -426,7 +430,9 @@ START_TEST(test_request_validation) {
     } catch (const std::invalid_argument& e) {
         msg = e.what();
     }
-    ck_assert_msg(msg.find("1701000000 runs; a sweep holds at most 2000000") != std::string::npos, "%s", msg.c_str());
+    const std::string count =
+        std::to_string(243000000LL * sil::method_count()) + " runs; a sweep holds at most 2000000";
+    ck_assert_msg(msg.find(count) != std::string::npos, "%s", msg.c_str());
     // 2,000,000 runs exactly (8 x 8 grid of one level and method, 31,250 trials) is accepted, and
     // its work list is computed from the index: the object stays small
     r = small_request();
@@ -992,7 +998,8 @@ START_TEST(test_out_of_range_fields) {
         {"values of an uncrossed section", missed_nc, [](dock::run_result_t& x) { x.mouth_nose_y_m = 0.3; },
          "mouth not crossed but"},
         {"level 4", docked, [](dock::run_result_t& x) { x.level = 4; }, "level 4 is not 1, 2 or 3"},
-        {"method id 9", docked, [](dock::run_result_t& x) { x.method_id = 9; }, "method id 9 is not 1..7"},
+        {"method id past the table", docked, [](dock::run_result_t& x) { x.method_id = 100; },
+         "method id 100 is not 1.."},
         {"method name", docked, [](dock::run_result_t& x) { x.method = "pgcc2"; }, "method name 'pgcc2'"},
         {"schema 3", docked, [](dock::run_result_t& x) { x.schema_version = 3; }, "schema_version 3 is not 2"},
         {"start moved", docked, [](dock::run_result_t& x) { x.start_x_m = -41.0; }, "not at the manifest's start"},

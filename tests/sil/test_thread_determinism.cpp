@@ -1,13 +1,13 @@
 // Check suite: sil::run_one and sil::Plant are deterministic when several threads of one process
 // run them at the same time (docs/plant.md, "Threads"; docs/sweep.md, "Workers").
 //
-// A set of 63 short runs that hit the station (start x = -20 m, currents up to 0.4 m/s, all seven
-// methods, starts aimed at the funnel's rim) is run sequentially in one thread; the same runs are
-// then run on 2 and on 4 threads at once, several times, and every result must be bit-identical to
-// the sequential one (all fields but wall_time_s, compared as encoded LCM bytes). Further cases:
-// two bare plants driven into the station from two threads at once (the set-up that aborted inside
-// ODE's shared default step-threading object), ODE's global random seed untouched by a run, and
-// runs replayed alone by the dock-sim program (argv[1], optional) give the same bytes.
+// A set of 9 short runs per method that hit the station (start x = -20 m, currents up to 0.4 m/s,
+// every method of libdock's table, starts aimed at the funnel's rim) is run sequentially in one thread; the same runs
+// are then run on 2 and on 4 threads at once, several times, and every result must be bit-identical to the sequential
+// one (all fields but wall_time_s, compared as encoded LCM bytes). Further cases: two bare plants driven into the
+// station from two threads at once (the set-up that aborted inside ODE's shared default step-threading object), ODE's
+// global random seed untouched by a run, and runs replayed alone by the dock-sim program (argv[1], optional) give the
+// same bytes.
 //
 // Usage: test_thread_determinism [path-to-dock-sim]
 #include <fcntl.h>
@@ -31,6 +31,7 @@
 
 #include "sil/plant/plant.hpp"
 #include "sil/run/run.hpp"
+#include "sil/vehicle/methods.hpp"
 
 #include <check.h>  // last: its macros clash with some C++ headers when included before them
 
@@ -39,10 +40,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const char* g_dock_sim = nullptr;
 
-const char* const kMethodNames[7] = {"pure-pursuit", "pgcc",     "cross-track", "fuzzy",
-                                     "touchdown",    "sideslip", "sliding-path"};
-
-// The run set: 7 methods x 9 (start, current) cases, levels cycling 1, 2, 3 (63 runs). The starts
+// The run set: every method x 9 (start, current) cases, levels cycling 1, 2, 3 (72 runs with the
+// eight methods). The starts
 // are 20 m or 8 m in front of the station, 0.3 to 1.2 m off its axis (the mouth radius is 0.50 m),
 // some turned 10 degrees, with weak cross currents or an along current: most runs arrive at the
 // funnel off the axis and meet the cone wall or the rim, slide along it, or bounce off and miss.
@@ -58,7 +57,7 @@ const Case kCases[9] = {
 std::vector<sil::RunSpec> contact_run_set() {
     std::vector<sil::RunSpec> out;
     int k = 0;
-    for (int m = 1; m <= 7; ++m) {
+    for (int m = 1; m <= sil::method_count(); ++m) {
         for (int c = 0; c < 9; ++c, ++k) {
             sil::RunSpec s;
             s.method_id = m;
@@ -123,8 +122,8 @@ Outcomes run_set(const std::vector<sil::RunSpec>& specs, unsigned threads) {
 std::string describe(const sil::RunSpec& s) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s L%d start (%.1f, %.2f, %.0f deg) current (%.1f, %.1f) trial %d",
-                  kMethodNames[s.method_id - 1], s.level, s.start_x_m, s.start_y_m, s.start_heading_rad * 180.0 / kPi,
-                  s.current_x_mps, s.current_y_mps, s.trial);
+                  sil::method_name(s.method_id).c_str(), s.level, s.start_x_m, s.start_y_m,
+                  s.start_heading_rad * 180.0 / kPi, s.current_x_mps, s.current_y_mps, s.trial);
     return buf;
 }
 
@@ -165,7 +164,7 @@ const Outcomes& reference() {
 START_TEST(test_run_set_has_contacts) {
     const Outcomes& ref = reference();
     ck_assert_msg(ref.error.empty(), "sequential run failed: %s", ref.error.c_str());
-    ck_assert_uint_eq(specs().size(), 63);
+    ck_assert_uint_eq(specs().size(), 9u * static_cast<unsigned>(sil::method_count()));
     int with_contact = 0, docked = 0, not_docked = 0;
     for (const dock::run_result_t& r : ref.results) {
         if (r.contact_steps > 0) ++with_contact;
@@ -287,14 +286,15 @@ std::vector<uint8_t> dock_sim_result(const sil::RunSpec& s, const std::string& l
     std::snprintf(trial, sizeof trial, "%d", s.trial);
     std::snprintf(index, sizeof index, "%d", s.current_index);
     const std::string level = std::to_string(s.level);
+    const std::string method = sil::method_name(s.method_id);  // before the fork: no allocation in the child
     const pid_t pid = fork();
     ck_assert_int_ge(pid, 0);
     if (pid == 0) {
         const int null_fd = open("/dev/null", O_WRONLY);
         if (null_fd >= 0) dup2(null_fd, 1);
-        execl(g_dock_sim, g_dock_sim, "--method", kMethodNames[s.method_id - 1], "--level", level.c_str(), "--current",
-              current, "--current-index", index, "--trial", trial, "--start", start, "--log", log.c_str(),
-              "--zero-wall-time", static_cast<char*>(nullptr));
+        execl(g_dock_sim, g_dock_sim, "--method", method.c_str(), "--level", level.c_str(), "--current", current,
+              "--current-index", index, "--trial", trial, "--start", start, "--log", log.c_str(), "--zero-wall-time",
+              static_cast<char*>(nullptr));
         _exit(127);
     }
     int status = 0;

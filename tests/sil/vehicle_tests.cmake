@@ -1,5 +1,6 @@
-# Check suites of the vehicle side: low-level control, the loop (sil::run_one) and the
-# dock-sim command line (the real binary, run from ctest), plus a Python read-back of its log.
+# Check suites of the vehicle side: low-level control, the loop (sil::run_one), the ALOS entry law
+# in the closed loop (test_alos_entry_run) and the dock-sim command line (the real binary, run from
+# ctest), plus a Python read-back of its log.
 sil_add_check_test(test_control "${CMAKE_CURRENT_LIST_DIR}/test_control.cpp")
 sil_add_check_test(test_run "${CMAKE_CURRENT_LIST_DIR}/test_run.cpp")
 sil_add_check_test(test_bus "${CMAKE_CURRENT_LIST_DIR}/test_bus.cpp")
@@ -14,3 +15,4 @@ sil_add_check_test(test_guidance "${CMAKE_CURRENT_LIST_DIR}/test_guidance.cpp")
            COMMAND "${LIBDOCK_PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/read_log.py" $<TARGET_FILE:dock-sim>
                    "${LIBDOCK_LCMTYPES_PYTHON_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(sil.dock_sim_log_python PROPERTIES LABELS "sil" TIMEOUT 120)
+sil_add_check_test(test_alos_entry_run "${CMAKE_CURRENT_LIST_DIR}/test_alos_entry_run.cpp")

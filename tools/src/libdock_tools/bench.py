@@ -1,5 +1,6 @@
-"""Scoring benchmark: synthesise a full-study results log (85,050 RUN_RESULT events), then time
-reading it and scoring it. Goal (issue 4): reading + scoring under 10 s."""
+"""Scoring benchmark: synthesise a full-study results log (constants.FULL_STUDY_RUNS RUN_RESULT
+events: 97,200 with the eight methods, 85,050 with the survey's seven), then time reading it and
+scoring it. Goal (issue 4): reading + scoring under 10 s."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ GOAL_S = 10.0
 
 def run_bench(work_dir=None, repeats=3, keep=False, **synth_kw):
     """Returns a dict of figures (seconds, counts). Prints nothing. synth_kw (levels, methods,
-    currents, trials) shrinks the synthetic study; the default is the full 85,050-run study."""
+    currents, trials) shrinks the synthetic study; the default is the full study (every method)."""
     tmp = None
     if work_dir is None:
         tmp = tempfile.TemporaryDirectory(prefix="dock-bench-")

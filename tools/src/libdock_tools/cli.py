@@ -231,7 +231,8 @@ def build_parser():
     sp = sub.add_parser("gmap", help="draw g over entrance offset and heading (survey Fig. 19)")
     sp.add_argument("--out", metavar="FILE", default="gmap.png", help="PNG path (default gmap.png)")
     sp.set_defaults(func=cmd_gmap)
-    sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
+    sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic full-study results log "
+                                            "(every method of the table: 97,200 runs)")
     sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
     sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep here and keep it")
     sp.add_argument("--check", action="store_true", help="exit 1 when the 10 s goal is missed")

@@ -7,6 +7,9 @@ Sources:
 - Weights w1 = 1, w2 = 3.05 of eq. (45): the survey, Section IV-C-2.
 - Method ids: libdock/include/libdock/dock_law.h (dock_method_t); mode ids:
   libdock/include/libdock/dock_types.h (dock_mode_t); outcome codes: lcmtypes/run_result_t.lcm.
+  tests/python/test_constants.py checks each copy against its source.
+- The survey's seven methods: survey Section III (the specification); a law of libdock's table
+  that is not one of them is ours (alos-entry: docs/alos-entry.md) and is marked so.
 - Benchmark grid: survey Section V / docs/conventions.md (9 x 9 currents, 50 trials, 3 levels).
 """
 
@@ -35,8 +38,12 @@ METHOD_NAMES = {
     5: "touchdown",
     6: "sideslip",
     7: "sliding-path",
+    8: "alos-entry",
 }
 METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
+METHOD_ID_MAX = max(METHOD_NAMES)
+# the seven of survey Section III, in its order (a fact of the specification, not of libdock's table)
+SURVEY_METHODS = ("pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path")
 
 # --- outcomes (run_result_t.outcome) ----------------------------------------------------------
 OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
@@ -56,6 +63,8 @@ MODE_NAMES = {
     30: "sp-approach",
     31: "sp-slide-ilos",
     32: "sp-slide-srg",
+    60: "ae-approach",
+    61: "ae-inside",
 }
 FUZZY_SECTION_BASE = 40  # fuzzy: mode 40 + k when section k (1..15) fires strongest
 
@@ -74,11 +83,23 @@ def method_name(method_id: int) -> str:
     return METHOD_NAMES.get(int(method_id), f"method-{int(method_id)}")
 
 
+def method_origin(method_id: int) -> str:
+    """'survey' for the survey's seven laws, 'ours' for another law of the table."""
+    return "survey" if method_name(method_id) in SURVEY_METHODS else "ours"
+
+
+def method_label(method_id: int) -> str:
+    """The method's name as tables, the report and plots show it: a law that is not one of the
+    survey's seven is marked '(ours)'."""
+    name = method_name(method_id)
+    return name if method_origin(method_id) == "survey" else f"{name} (ours)"
+
+
 # --- benchmark protocol -----------------------------------------------------------------------
 LEVELS = (1, 2, 3)
 CURRENT_VALUES_MPS = np.round(np.arange(-4, 5) * 0.1, 10)  # -0.4 ... 0.4 step 0.1
 TRIALS_PER_CURRENT = 50
-FULL_STUDY_RUNS = len(CURRENT_VALUES_MPS) ** 2 * TRIALS_PER_CURRENT * len(METHOD_NAMES) * len(LEVELS)  # 85,050
+FULL_STUDY_RUNS = len(CURRENT_VALUES_MPS) ** 2 * TRIALS_PER_CURRENT * len(METHOD_NAMES) * len(LEVELS)  # 97,200
 
 # --- LCM channels -----------------------------------------------------------------------------
 CHANNELS = (

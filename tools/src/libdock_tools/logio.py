@@ -40,7 +40,7 @@ import lcm
 import numpy as np
 
 from ._lcm import dock as _dock
-from .constants import METHOD_NAMES, OUTCOME_NAMES
+from .constants import METHOD_ID_MAX, METHOD_NAMES, OUTCOME_NAMES
 
 SYNC_WORD = 0xEDA1DA01
 SYNC_BYTES = struct.pack(">I", SYNC_WORD)
@@ -286,7 +286,7 @@ def check_result_fields(r) -> str:
         return f"level {r.level} is not 1, 2 or 3"
     name = _METHOD_NAMES.get(r.method_id)
     if name is None:
-        return f"method id {r.method_id} is not 1..7"
+        return f"method id {r.method_id} is not 1..{METHOD_ID_MAX}"
     if r.method != name:
         return f"method name '{r.method}' is not that of method id {r.method_id}"
     if not 0 <= r.outcome <= 5:

@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import analysis  # noqa: E402
-from .constants import MOUTH_RADIUS_M, MOUTH_X_M, method_name  # noqa: E402
+from .constants import MOUTH_RADIUS_M, MOUTH_X_M, method_label, method_name  # noqa: E402
 
 CMAP = "hot_r"
 DPI = 110
@@ -67,7 +67,7 @@ def score_summary_figure(summary, path):
         err = np.nan_to_num(s.score_std[i], nan=0.0)
         ax.bar(x + (i - (L - 1) / 2) * width, sc, width, yerr=err, capsize=2, color=colours[i],
                label=f"level {int(lvl)}")
-    ax.set_xticks(x, [method_name(m) for m in s.methods], rotation=30, ha="right")
+    ax.set_xticks(x, [method_label(m) for m in s.methods], rotation=30, ha="right")
     ax.set_ylim(0.0, 1.05)
     ax.set_ylabel("score")
     ax.set_title("Score per method and level (bars: mean map; whiskers: +- std of per-trial scores)", fontsize=9)
@@ -112,7 +112,7 @@ def method_map_figure(summary, level_index, method_index, path):
     fig.colorbar(im, ax=ax2, label=r"$\bar g$ (white: $\leq 0$)")
     lvl, mid = int(s.levels[level_index]), int(s.methods[method_index])
     sc = s.score[level_index, method_index]
-    fig.suptitle(f"{method_name(mid)}, level {lvl}: mean geometric value over the current grid "
+    fig.suptitle(f"{method_label(mid)}, level {lvl}: mean geometric value over the current grid "
                  f"(score {sc:.3f}, {int(s.runs[level_index, method_index])} runs)", fontsize=10)
     fig.tight_layout()
     return _save(fig, path)

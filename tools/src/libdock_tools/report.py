@@ -15,7 +15,7 @@ import jinja2
 import numpy as np
 
 from . import definitions, plots, tables
-from .constants import MOUTH_RADIUS_M, MOUTH_X_M, THROAT_RADIUS_M, TUBE_LENGTH_M, method_name
+from .constants import MOUTH_RADIUS_M, MOUTH_X_M, THROAT_RADIUS_M, TUBE_LENGTH_M, method_label, method_name
 
 MANIFEST_SHOWN_CHARS = 4000
 
@@ -33,7 +33,7 @@ def _f(v, nd=3):
 def _level_table(summary, i):
     head = ["method", "score", "trial mean", "trial std", "n maps", "runs / expected", "docked", "missed",
             "timeout", "stuck", "diverged", "fault", "mean m_l [N s]"]
-    rows = [[r["method"], _f(r["score"]), _f(r["trial_mean"]), _f(r["trial_std"]), r["n_maps"],
+    rows = [[r["label"], _f(r["score"]), _f(r["trial_mean"]), _f(r["trial_std"]), r["n_maps"],
              f"{r['runs']} / {r['expected_runs']}", r["docked"], r["missed"], r["timeout"], r["stuck"],
              r["diverged"], r["guidance_fault"], _f(r["mean_m_l_Ns"], 2)]
             for r in tables.level_rows(summary, i)]
@@ -53,14 +53,14 @@ def render_report(sweep, summary, figures, table_files, by_reading=None):
     if by_reading:
         readings = list(by_reading)
         sensitivity = {"readings": readings,
-                       "rows": [[r["level"], r["method"]] + [_f(r[x]) for x in readings]
+                       "rows": [[r["level"], r["label"]] + [_f(r[x]) for x in readings]
                                 for r in tables.sensitivity_rows(by_reading)]}
     method_maps = []
     for i, lvl in enumerate(s.levels):
         ms = []
         for mid in s.methods:
             key = f"gbar_level{int(lvl)}_{method_name(mid)}"
-            ms.append({"name": method_name(mid), "figure": figures.get(key), "alt": key})
+            ms.append({"name": method_label(mid), "figure": figures.get(key), "alt": key})
         method_maps.append({"level": int(lvl), "methods": ms})
     context = {
         "sweep_path": os.path.abspath(sweep.path),
@@ -77,11 +77,12 @@ def render_report(sweep, summary, figures, table_files, by_reading=None):
         "reading": s.reading,
         "level_tables": [_level_table(s, i) for i in range(len(s.levels))],
         "table_files": table_files,
-        "delta_rows": [[r["method"], _f(r["score_L1"]), _f(r["score_L2"]), f"{r['delta']:+.3f}", _f(r["sd"]),
+        "delta_rows": [[r["label"], _f(r["score_L1"]), _f(r["score_L2"]), f"{r['delta']:+.3f}", _f(r["sd"]),
                         _f(r["se"])] for r in tables.delta_rows(s)],
         "sensitivity": sensitivity,
         "figures": figures,
         "method_maps": method_maps,
+        "ours_note": tables.OURS_NOTE if any(method_label(m) != method_name(m) for m in s.methods) else "",
     }
     return _environment().get_template("report.html.j2").render(**context)
 

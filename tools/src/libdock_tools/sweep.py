@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import analysis
-from .constants import METHOD_IDS, OUTCOME_CODES, OUTCOME_NAMES
+from .constants import METHOD_ID_MAX, METHOD_IDS, OUTCOME_CODES, OUTCOME_NAMES
 from .logio import LogError, LogWarning, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
@@ -117,7 +117,7 @@ def check_manifest(m, mpath):
         return v
 
     int_list("levels", 1, 3)
-    ids = int_list("method_ids", 1, 7)
+    ids = int_list("method_ids", 1, METHOD_ID_MAX)
     names = m.get("methods")
     if not isinstance(names, list) or [METHOD_IDS.get(n) if isinstance(n, str) else None for n in names] != ids:
         bad('"methods" and "method_ids" disagree')

@@ -14,10 +14,11 @@ import numpy as np
 
 from . import definitions
 from .analysis import READINGS
-from .constants import method_name
+from .constants import method_label, method_name, method_origin
 
 COLUMNS = ["method", "method_id", "score", "trial_mean", "trial_std", "n_maps", "runs", "expected_runs",
-           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "other", "mean_m_l_Ns"]
+           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "other", "mean_m_l_Ns", "origin"]
+OURS_NOTE = "(ours): not one of the survey's seven laws (docs/alos-entry.md)."
 
 
 def level_rows(summary, level_index):
@@ -35,6 +36,7 @@ def level_rows(summary, level_index):
             "runs": int(s.runs[level_index, j]), "expected_runs": int(s.expected_runs[level_index, j]),
             **c,
             "mean_m_l_Ns": float(s.mean_m_l[level_index, j]),
+            "origin": method_origin(mid), "label": method_label(mid),
         })
     return rows
 
@@ -65,10 +67,12 @@ def markdown_table(summary, level_index, with_definition=True):
     out = [f"### Level {lvl}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         runs = f"{r['runs']}/{r['expected_runs']}"
-        cells = [r["method"], _fmt(r["score"]), _fmt(r["trial_mean"]), _fmt(r["trial_std"]), str(r["n_maps"]),
+        cells = [r["label"], _fmt(r["score"]), _fmt(r["trial_mean"]), _fmt(r["trial_std"]), str(r["n_maps"]),
                  runs, str(r["docked"]), str(r["missed"]), str(r["timeout"]), str(r["stuck"]),
                  str(r["diverged"]), str(r["guidance_fault"]), _fmt(r["mean_m_l_Ns"], 2)]
         out.append("| " + " | ".join(cells) + " |")
+    if any(r["origin"] == "ours" for r in rows):
+        out += ["", OURS_NOTE]
     if with_definition:
         out += ["", definitions_text(summary), "", g_rule_text(summary)]
     return "\n".join(out) + "\n"
@@ -89,7 +93,7 @@ def delta_rows(summary, level_a=1, level_b=2):
         sd = float(np.hypot(da, db)) if np.isfinite(da) and np.isfinite(db) else float("nan")
         se = (float(np.sqrt(da * da / na + db * db / nb)) if na > 0 and nb > 0 and np.isfinite(sd)
               else float("nan"))
-        rows.append({"method": method_name(mid), "method_id": int(mid), f"score_L{level_a}": sa,
+        rows.append({"method": method_name(mid), "label": method_label(mid), "method_id": int(mid), f"score_L{level_a}": sa,
                      f"score_L{level_b}": sb, "delta": sb - sa, "sd": sd, "se": se})
     return rows
 
@@ -101,7 +105,7 @@ def markdown_delta(summary, level_a=1, level_b=2):
     out = [f"### Level {level_b} minus Level {level_a}", "",
            f"| method | L{level_a} score | L{level_b} score | L{level_b} - L{level_a} | sd | se |", "|---|---|---|---|---|---|"]
     for r in rows:
-        out.append(f"| {r['method']} | {_fmt(r[f'score_L{level_a}'])} | {_fmt(r[f'score_L{level_b}'])} | "
+        out.append(f"| {r['label']} | {_fmt(r[f'score_L{level_a}'])} | {_fmt(r[f'score_L{level_b}'])} | "
                    f"{r['delta']:+.3f} | {_fmt(r['sd'])} | {_fmt(r['se'])} |")
     return "\n".join(out) + "\n"
 
@@ -112,7 +116,7 @@ def sensitivity_rows(by_reading):
     rows = []
     for i, lvl in enumerate(first.levels):
         for j, mid in enumerate(first.methods):
-            row = {"level": int(lvl), "method": method_name(mid), "method_id": int(mid)}
+            row = {"level": int(lvl), "method": method_name(mid), "label": method_label(mid), "method_id": int(mid)}
             for reading, s in by_reading.items():
                 row[reading] = float(s.score[i, j])
             rows.append(row)
@@ -124,7 +128,7 @@ def markdown_sensitivity(by_reading):
     out = ["### Score in each reading of the entrance", "",
            "| level | method | " + " | ".join(readings) + " |", "|---|---|" + "---|" * len(readings)]
     for r in sensitivity_rows(by_reading):
-        out.append(f"| {r['level']} | {r['method']} | " + " | ".join(_fmt(r[x]) for x in readings) + " |")
+        out.append(f"| {r['level']} | {r['label']} | " + " | ".join(_fmt(r[x]) for x in readings) + " |")
     return "\n".join(out) + "\n"
 
 
@@ -133,7 +137,7 @@ def csv_table(summary, level_index):
     w = csv.DictWriter(buf, fieldnames=["level"] + COLUMNS, lineterminator="\n")
     w.writeheader()
     for r in level_rows(summary, level_index):
-        r = {k: (_fmt(v, 6) if isinstance(v, float) else v) for k, v in r.items()}
+        r = {k: (_fmt(v, 6) if isinstance(v, float) else v) for k, v in r.items() if k != "label"}
         w.writerow({"level": int(summary.levels[level_index]), **r})
     return buf.getvalue()
 
