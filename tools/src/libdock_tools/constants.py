@@ -46,7 +46,8 @@ METHOD_ID_MAX = max(METHOD_NAMES)
 SURVEY_METHODS = ("pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path")
 
 # --- outcomes (run_result_t.outcome) ----------------------------------------------------------
-OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
+OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault",
+                 6: "vehicle_lost"}
 OUTCOME_CODES = {name: code for code, name in OUTCOME_NAMES.items()}
 
 # --- law phases (dock_mode_t) -----------------------------------------------------------------

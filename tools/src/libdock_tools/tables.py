@@ -17,7 +17,8 @@ from .analysis import READINGS
 from .constants import method_label, method_name, method_origin
 
 COLUMNS = ["method", "method_id", "score", "trial_mean", "trial_std", "n_maps", "runs", "expected_runs",
-           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "other", "mean_m_l_Ns", "origin"]
+           "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "vehicle_lost", "other", "mean_m_l_Ns",
+           "origin"]
 OURS_NOTE = "(ours): not one of the survey's seven laws (docs/alos-entry.md)."
 
 
