@@ -47,6 +47,12 @@ void add_wire_options(CLI::App& app, std::string* url, double* connect_s, int* p
 /// Milliseconds of a --connect-timeout in seconds (UsageError above run_caps::kMaxWireTimeoutMs).
 int connect_timeout_ms(double seconds);
 
+/// The firmware image's identity for a PIL sweep's manifest: its SHA-256 (hex). Throws UsageError.
+std::string firmware_identity(const PilEndpoint& endpoint);
+
+/// Adds --version: "PROGRAM VERSION (result schema 2, manifest version 2)" on stdout, exit 0.
+void add_version_flag(CLI::App& app, const std::string& program);
+
 /// Parses exactly n comma-separated finite numbers; throws UsageError naming the option.
 std::vector<double> parse_numbers(const std::string& option, const std::string& text, std::size_t n);
 

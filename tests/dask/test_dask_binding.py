@@ -81,7 +81,7 @@ def test_manifest_is_dock_sweeps_byte_for_byte(reference, tmp_path):
 def expected_order():
     """The work-list order docs/sweep.md states: trial-major, levels descending, methods as
     requested, currents by index (written out here, not taken from the code)."""
-    return [(lvl, m, ci, 0) for lvl in (3, 2, 1) for m in range(1, 8) for ci in range(9)]
+    return [(lvl, m, ci, 0) for lvl in (3, 2, 1) for m in sorted(METHOD_NAMES) for ci in range(9)]
 
 
 @needs_dock_sweep
@@ -94,7 +94,7 @@ def test_work_list_is_dock_sweeps_order(tmp_path):
     r = run(dock_sweep_cmd(out, *REQUEST, "--jobs", "1", "--quiet"))
     assert r.returncode == 0, r.stderr
     assert list(load_results(out / "results.lcmlog")) == keys
-    assert w.key_text(0) == "3:pure-pursuit:0:0" and w.position_of("1:pgcc:4:0") == 2 * 63 + 9 + 4
+    assert w.key_text(0) == "3:pure-pursuit:0:0" and w.position_of("1:pgcc:4:0") == 2 * 9 * len(METHOD_NAMES) + 9 + 4
     assert w.position_of("1:pgcc:9:0") is None     # index 9 is off the 3 x 3 grid
     with pytest.raises(IndexError):
         w.key(len(w))

@@ -17,7 +17,7 @@ from libdock_tools.constants import METHOD_NAMES  # noqa: E402
 
 METHODS = dict(METHOD_NAMES)  # libdock's table, as the tools hold it (checked by test_constants.py)
 OUTCOMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault",
-            6: "vehicle_lost"}
+            6: "vehicle_lost", 7: "link_fault"}
 
 
 def result_msg(**kw):

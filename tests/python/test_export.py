@@ -12,6 +12,7 @@ import pytest
 
 from libdock_tools import cli, columns
 from libdock_tools._lcm import dock
+from libdock_tools.constants import METHOD_NAMES
 from libdock_tools.export import EXPORT_KEY, MANIFEST_KEY
 
 from conftest import decode_log, event_offsets, varied_manifest, varied_results, write_log, write_sweep
@@ -249,7 +250,7 @@ def test_bench_export_on_a_given_sweep(varied_sweep, capsys):
 def test_bench_export_figures(tmp_path):
     from libdock_tools.bench import run_frame_bench
     r = run_frame_bench(work_dir=str(tmp_path), repeats=1, keep=True, trials=1)
-    assert r["synthetic"] and r["runs"] == r["rows"] == 1701 and r["columns"] == 53
+    assert r["synthetic"] and r["runs"] == r["rows"] == 3 * 81 * len(METHOD_NAMES) and r["columns"] == 53
     assert r["ratio"] == pytest.approx(r["load_runs_s"] / r["read_s"]) and len(r["pair_ratios"]) == 1
     assert r["ratio_cpu"] == pytest.approx(r["load_runs_cpu_s"] / r["read_cpu_s"])
     for fmt in ("parquet", "csv"):

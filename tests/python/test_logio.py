@@ -305,17 +305,17 @@ def test_cli_one_line_for_a_deeply_nested_manifest(tmp_path):
     assert cp.stderr.strip().count("\n") == 0 and "manifest.json: nested 30000 levels deep" in cp.stderr, cp.stderr
 
 
-def test_outcome_7_is_not_scored(tmp_path):
-    # Defect 6, the tools' side: a run with outcome 7 counted in the score; now it is left out with a
-    # note naming its offset (the contract fixture outcome-7-middle)
+def test_outcome_99_is_not_scored(tmp_path):
+    # Defect 6, the tools' side: a run with an invalid outcome code counted in the score; now it is left out with a
+    # note naming its offset (the contract fixture outcome-99-middle)
     import shutil
     d = tmp_path / "s"
     d.mkdir()
     shutil.copy(os.path.join(CONTRACT, "manifest.json"), d / "manifest.json")
-    shutil.copy(os.path.join(CONTRACT, "outcome-7-middle.events"), d / "results.lcmlog")
+    shutil.copy(os.path.join(CONTRACT, "outcome-99-middle.events"), d / "results.lcmlog")
     cp = _cli("score", "--json", str(d))
     assert cp.returncode == 0, cp.stderr
-    assert '"runs": 15' in cp.stdout and "outcome code 7 is not 0..6 at byte" in cp.stderr
+    assert '"runs": 15' in cp.stdout and "outcome code 99 is not 0..7 at byte" in cp.stderr
 
 
 def test_long_strings_are_not_cut(tmp_path):

@@ -68,8 +68,8 @@ def run_frame_bench(sweep_dir=None, work_dir=None, repeats=3, keep=False, trials
     machine load, in wall time and in this process's CPU time (which other jobs on a shared
     machine disturb much less), then the export to Parquet and to CSV (load + write, what `dock-tools export`
     costs), the files' sizes and reading them back with pandas. sweep_dir: a sweep to measure;
-    None synthesises one (`trials` per current: 50 gives the 85,050-run study, 10 the default
-    sweep's 17,010). Returns a dict of figures; prints nothing."""
+    None synthesises one (`trials` per current: 50 gives the 97,200-run study of the eight
+    methods, 10 the default sweep's 19,440). Returns a dict of figures; prints nothing."""
     import pandas as pd
 
     from .export import export_runs
