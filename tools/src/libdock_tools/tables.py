@@ -18,7 +18,7 @@ from .constants import method_label, method_name, method_origin
 COLUMNS = ["method", "method_id", "score", "trial_mean", "trial_std", "n_maps", "runs", "expected_runs",
            "docked", "missed", "timeout", "stuck", "diverged", "guidance_fault", "vehicle_lost", "link_fault",
            "other", "mean_m_l_Ns", "origin"]
-OURS_NOTE = "(ours): not one of the survey's seven laws (docs/alos-entry.md)."
+OURS_NOTE = "(ours): not one of the survey's seven laws; its design page is listed in docs/design.md."
 
 
 def level_rows(summary, level_index):
