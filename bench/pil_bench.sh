@@ -23,7 +23,10 @@ echo "== target facts and libm (QEMU mps2-an386, -icount shift=7)"
 "$host_probe" > "$work/probe-host.txt"
 "$py" "$here/pil_probe_compare.py" "$work/probe-target.txt" "$work/probe-host.txt" 7 25000000
 echo "== every law, Level 1, start (-300, 0, 0), no current: host run, then PIL run"
-for m in pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path; do
+# the laws of libdock's table: dock-sim's usage error for an unknown method lists them
+read -r -a methods <<<"$("$sim" --method '?' 2>&1 | sed -n 's/.*(valid: \(.*\))$/\1/p' | head -n 1)"
+[ "${#methods[@]}" -gt 0 ] || { echo "pil_bench: no method names from $sim" >&2; exit 2; }
+for m in "${methods[@]}"; do
   h="$("$sim" --method "$m")"
   p="$("$sim" --method "$m" --pil)"
   printf '%-13s host: %s\n' "$m" "$(sed -E 's/.*(outcome=[a-z_]+).*(wall_time=[0-9.]+ s).*/\1 \2/' <<< "$h")"

@@ -35,8 +35,7 @@ struct Line {
 void build(CLI::App& app, Line* l) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app.add_option("--method", l->method,
-                   "the law this vehicle runs: pure-pursuit pgcc cross-track fuzzy touchdown sideslip sliding-path "
-                   "(required; the run must ask for the same)")
+                   "the law this vehicle runs: " + sil::method_names() + " (required; the run must ask for the same)")
         ->type_name("NAME");
     app.add_option("--set", l->sets,
                    "set a law parameter, METHOD.PARAM=VALUE (repeatable; the run must ask for the same settings)")

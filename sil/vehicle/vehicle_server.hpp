@@ -19,7 +19,7 @@ namespace sil {
 
 /// What the vehicle computer is configured with (its command line and its own vehicle model).
 struct VehicleServerConfig {
-    int method_id = 0;               ///< the law it runs, dock_method_t 1..7
+    int method_id = 0;               ///< the law it runs, dock_method_t 1..method_count()
     std::vector<Setting> settings;   ///< its --set rows away from the defaults: its law's and the navigation's
     std::string settings_text;       ///< their canonical text (run_result_t's law_settings; a run asking
                                      ///< for other settings is refused)

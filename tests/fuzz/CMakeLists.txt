@@ -1,7 +1,8 @@
 # libFuzzer over every law's step (ctest label "fuzz"). fuzz.build compiles libdock and the target
 # with clang + -fsanitize=fuzzer,address,undefined in this build directory (a compile separate from
 # the main one); fuzz.<method> runs it for LIBDOCK_FUZZ_SECONDS (default 30) with the method forced;
-# fuzz.any lets the input choose the method (including the invalid ids 0 and 8: dispatcher paths).
+# fuzz.any lets the input choose the method (including the invalid ids 0 and DOCK_METHOD_COUNT + 1:
+# dispatcher paths).
 find_program(LIBDOCK_BASH bash REQUIRED)
 set(LIBDOCK_FUZZ_SECONDS 30 CACHE STRING "Length of each bounded libFuzzer run [s]")
 set(_fuzz_work "${CMAKE_CURRENT_BINARY_DIR}/work")
@@ -10,20 +11,18 @@ add_test(NAME fuzz.build
   COMMAND ${LIBDOCK_BASH} "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh" build "${PROJECT_SOURCE_DIR}" "${_fuzz_work}")
 set_tests_properties(fuzz.build PROPERTIES LABELS "fuzz" TIMEOUT 600 FIXTURES_SETUP libdock_fuzz_bin)
 
-# One run per law of the table of the laws (DOCK_LAWS in dock_law.h: X(id, TAG, prefix, "name")),
-# seeded with its id, and "any" (seed 8).
-file(READ "${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _law_h)
-string(REGEX MATCHALL "X\\([0-9]+, *[A-Z_]+, *[a-z_]+, *\"[a-z-]+\"\\)" _law_rows "${_law_h}")
+# One run per law of the table of the laws (DOCK_LAWS in dock_law.h, libdock/cmake/LibdockLaws.cmake),
+# seeded with its id, and "any" (seeded with the first id past the table, an invalid id).
+include("${PROJECT_SOURCE_DIR}/libdock/cmake/LibdockLaws.cmake")
+libdock_read_laws("${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _fuzz_prefixes _fuzz_names)
 set(_fuzz_runs "")
-foreach(_row IN LISTS _law_rows)
-  string(REGEX MATCH "X\\(([0-9]+), *[A-Z_]+, *[a-z_]+, *\"([a-z-]+)\"\\)" _m "${_row}")
-  list(APPEND _fuzz_runs "${CMAKE_MATCH_2}:${CMAKE_MATCH_1}")
+set(_id 0)
+foreach(_name IN LISTS _fuzz_names)
+  math(EXPR _id "${_id} + 1")
+  list(APPEND _fuzz_runs "${_name}:${_id}")
 endforeach()
-list(LENGTH _fuzz_runs _n_laws)
-if(NOT _n_laws EQUAL 7)
-  message(FATAL_ERROR "tests/fuzz: read ${_n_laws} laws from DOCK_LAWS in dock_law.h, expected 7")
-endif()
-list(APPEND _fuzz_runs "any:8")
+math(EXPR _any_seed "${_id} + 1")
+list(APPEND _fuzz_runs "any:${_any_seed}")
 foreach(_run IN LISTS _fuzz_runs)
   string(REPLACE ":" ";" _pair "${_run}")
   list(GET _pair 0 _method)

@@ -35,6 +35,11 @@ def test_the_schemas_lists_are_the_tools_lists():
     assert s["properties"]["method_ids"]["items"]["maximum"] == len(constants.METHOD_NAMES)
     settings_rules = [r for r in s["allOf"] if r["description"].startswith('"law_settings"')]
     assert [r["description"].split(" of ")[1].split(",")[0] for r in settings_rules] == list(constants.METHOD_IDS)
+    # the law settings' pattern names every method of the table, then the bench's tables
+    pattern = s["properties"]["law_settings"]["items"]["pattern"]
+    tables = pattern[len("^("):pattern.index(")")].split("|")
+    assert tables[:len(constants.METHOD_NAMES)] == list(constants.METHOD_IDS)
+    assert tables[len(constants.METHOD_NAMES):] == ["usbl", "dvl", "ahrs", "depth", "navigation", "station"]
     assert set(s["required"]) <= set(s["properties"])
     # every property has the description the readers' messages are made of
     assert all("description" in p for p in s["properties"].values())

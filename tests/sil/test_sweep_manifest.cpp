@@ -371,11 +371,11 @@ END_TEST
 START_TEST(test_schema_is_the_programs) {
     const nlohmann::json s = nlohmann::json::parse(libdock_formats::kSweepManifestSchema);
     const nlohmann::json& p = s.at("properties");
-    for (int id = 1; id <= sil::kSweepMethodCount; ++id)
+    for (int id = 1; id <= sil::method_count(); ++id)
         ck_assert_text(p["methods"]["items"]["enum"][static_cast<std::size_t>(id - 1)].get<std::string>(),
                        sil::method_name(id));
-    ck_assert_int_eq(p["methods"]["items"]["enum"].size(), sil::kSweepMethodCount);
-    ck_assert_int_eq(p["method_ids"]["items"]["maximum"].get<int>(), sil::kSweepMethodCount);
+    ck_assert_int_eq(p["methods"]["items"]["enum"].size(), sil::method_count());
+    ck_assert_int_eq(p["method_ids"]["items"]["maximum"].get<int>(), sil::method_count());
     const nlohmann::json& start = p["start"]["properties"];
     ck_assert(start["x_m"]["maximum"].get<double>() == sil::run_caps::kMaxStartXM);
     ck_assert(start["x_m"]["minimum"].get<double>() == -sil::run_caps::kMaxStartDistanceM);

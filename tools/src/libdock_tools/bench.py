@@ -1,6 +1,7 @@
-"""Benchmarks of the readers: synthesise a full-study results log (85,050 RUN_RESULT events), then
-time reading it and scoring it (goal: reading + scoring under 10 s), and time the data frames
-against that read (load_runs, the export to Parquet and CSV; goal: load_runs under 10 s)."""
+"""Benchmarks of the readers: synthesise a full-study results log (constants.FULL_STUDY_RUNS
+RUN_RESULT events: 97,200 with the eight methods, 85,050 with the survey's seven), then time
+reading it and scoring it (goal: reading + scoring under 10 s), and time the data frames against
+that read (load_runs, the export to Parquet and CSV; goal: load_runs under 10 s)."""
 
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ GOAL_S = 10.0
 
 def run_bench(work_dir=None, repeats=3, keep=False, **synth_kw):
     """Returns a dict of figures (seconds, counts). Prints nothing. synth_kw (levels, methods,
-    currents, trials) shrinks the synthetic study; the default is the full 85,050-run study."""
+    currents, trials) shrinks the synthetic study; the default is the full study (every method)."""
     tmp = None
     if work_dir is None:
         tmp = tempfile.TemporaryDirectory(prefix="dock-bench-")
@@ -67,8 +68,8 @@ def run_frame_bench(sweep_dir=None, work_dir=None, repeats=3, keep=False, trials
     machine load, in wall time and in this process's CPU time (which other jobs on a shared
     machine disturb much less), then the export to Parquet and to CSV (load + write, what `dock-tools export`
     costs), the files' sizes and reading them back with pandas. sweep_dir: a sweep to measure;
-    None synthesises one (`trials` per current: 50 gives the 85,050-run study, 10 the default
-    sweep's 17,010). Returns a dict of figures; prints nothing."""
+    None synthesises one (`trials` per current: 50 gives the 97,200-run study of the eight
+    methods, 10 the default sweep's 19,440). Returns a dict of figures; prints nothing."""
     import pandas as pd
 
     from .export import export_runs

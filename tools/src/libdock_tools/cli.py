@@ -294,7 +294,8 @@ def build_parser():
     sp.add_argument("--out", metavar="FILE|DIR", default="gmap.png",
                     help="PNG path ending in .png, or a directory to write gmap.png in (default gmap.png)")
     sp.set_defaults(func=cmd_gmap)
-    sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
+    sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic full-study results log "
+                                            "(every method of the table: 97,200 runs)")
     sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
     sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep here and keep it")
     sp.add_argument("--check", action="store_true", help="exit 1 when the 10 s goal is missed")
@@ -313,10 +314,10 @@ def build_parser():
                          "(an --out file's extension decides otherwise)")
     sp.set_defaults(func=cmd_export)
     sp = sub.add_parser("bench-export", help="time load_runs against the scoring read, and the export, on a "
-                                             "synthetic 85,050-run results log (or --sweep DIR)")
+                                             "synthetic 97,200-run results log (or --sweep DIR)")
     sp.add_argument("--sweep", metavar="DIR", help="measure this sweep directory instead of a synthetic one")
     sp.add_argument("--trials", type=_positive_int, default=50,
-                    help="trials per current of the synthetic sweep (default 50: 85,050 runs; 10: 17,010)")
+                    help="trials per current of the synthetic sweep (default 50: 97,200 runs with the eight methods; 10: 19,440)")
     sp.add_argument("--repeats", type=_positive_int, default=3, help="timed repetitions, best reported (default 3)")
     sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep and the exports here and keep them")
     sp.add_argument("--check", action="store_true", help="exit 1 when load_runs misses the 10 s goal")
