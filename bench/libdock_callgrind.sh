@@ -8,7 +8,10 @@
 # (--collect-atstart=no --toggle-collect), so the total Ir is the inclusive cost of every call of
 # the law's step (its callees in libdock and libm included); divided by the number of steps it is
 # the mean cost of one step. A second run toggles on dock_law_step: the cost through the
-# dispatcher. Goals: <= 1000 instructions per step, <= 256 bytes of stack; exits 1 when a law
+# dispatcher. A third toggles on dock_go_around_step with the law inside the go-around supervisor
+# (libdock_step_bench --supervised: two go-arounds, then the approach to the mouth), its cost with
+# the law's. Goals: <= 1000 instructions per step, <= 256 bytes of stack; the supervised step <=
+# 1300 (the supervisor's own 300 on top of a law's budget, docs/go-around.md); exits 1 when a law
 # misses one of them.
 set -euo pipefail
 if [ "$#" -lt 2 ]; then
@@ -21,6 +24,7 @@ out="${3:-$(dirname "$bench")/callgrind}"
 max_steps="${LIBDOCK_BENCH_MAX_STEPS:-4000}"
 goal_ir=1000
 goal_stack=256
+goal_supervised_ir=1300
 command -v valgrind > /dev/null || { echo "libdock_callgrind: valgrind not found (Debian: valgrind)" >&2; exit 2; }
 mkdir -p "$out"
 
@@ -40,8 +44,9 @@ stack_of() {
 mapfile -t methods < <("$bench" --list)
 [ "${#methods[@]}" -gt 0 ] || { echo "libdock_callgrind: $bench --list gave no method" >&2; exit 2; }
 status=0
-printf '%-13s %6s %12s %12s %10s %11s  %s\n' "method" "steps" "Ir/step" "Ir/step" "stack" "stack kind" "goal"
-printf '%-13s %6s %12s %12s %10s %11s  %s\n' "" "" "(law step)" "(dispatch)" "[B]" "" "(<= $goal_ir Ir, <= $goal_stack B)"
+printf '%-13s %6s %12s %12s %12s %10s %11s  %s\n' "method" "steps" "Ir/step" "Ir/step" "Ir/step" "stack" "stack kind" "goal"
+printf '%-13s %6s %12s %12s %12s %10s %11s  %s\n' "" "" "(law step)" "(dispatch)" "(go-around)" "[B]" "" \
+  "(<= $goal_ir Ir, <= $goal_stack B; go-around <= $goal_supervised_ir Ir)"
 for method in "${methods[@]}"; do
   fn="dock_${method//-/_}_step"
   cg_law="$out/callgrind.$method.law.out"
@@ -52,24 +57,34 @@ for method in "${methods[@]}"; do
   valgrind --tool=callgrind --callgrind-out-file="$cg_disp" --collect-atstart=no \
     --toggle-collect=dock_law_step "$bench" "$method" "$max_steps" > /dev/null 2> "$out/valgrind.$method.dispatch.log" \
     || { cat "$out/valgrind.$method.dispatch.log"; echo "libdock_callgrind: $method dispatch run failed"; exit 1; }
+  cg_sup="$out/callgrind.$method.go-around.out"
+  res_sup="$(valgrind --tool=callgrind --callgrind-out-file="$cg_sup" --collect-atstart=no \
+               --toggle-collect=dock_go_around_step "$bench" --supervised "$method" "$max_steps" \
+               2> "$out/valgrind.$method.go-around.log")" \
+    || { cat "$out/valgrind.$method.go-around.log"; echo "libdock_callgrind: $method supervised run failed: $res_sup"; exit 1; }
   steps="$(awk '{print $2}' <<< "$res")"
+  steps_sup="$(awk '{print $2}' <<< "$res_sup")"
   echo "$steps" > "$out/steps.$method"
   ir_law="$(total_ir "$cg_law")"
   ir_disp="$(total_ir "$cg_disp")"
+  ir_sup="$(total_ir "$cg_sup")"
   if [ -z "$ir_law" ] || [ "$ir_law" -eq 0 ] || [ "$steps" -eq 0 ]; then
     echo "libdock_callgrind: no cost collected for $fn (inlined or renamed?)"
     exit 1
   fi
   per_law=$((ir_law / steps))
   per_disp=$((ir_disp / steps))
+  per_sup=$((ir_sup / steps_sup))
   read -r sbytes skind <<< "$(stack_of "$fn")"
   verdict="ok"
   if [ -z "${sbytes:-}" ]; then
     sbytes="?"; skind="missing"; verdict="NO .su FIGURE"; status=1
-  elif [ "$per_law" -gt "$goal_ir" ] || [ "$sbytes" -gt "$goal_stack" ] || [[ "$skind" == *dynamic* ]]; then
+  elif [ "$per_law" -gt "$goal_ir" ] || [ "$sbytes" -gt "$goal_stack" ] || [[ "$skind" == *dynamic* ]] \
+       || [ "$per_sup" -gt "$goal_supervised_ir" ]; then
     verdict="MISSED"; status=1
   fi
-  printf '%-13s %6s %12s %12s %10s %11s  %s\n' "$method" "$steps" "$per_law" "$per_disp" "$sbytes" "$skind" "$verdict"
+  printf '%-13s %6s %12s %12s %12s %10s %11s  %s\n' "$method" "$steps" "$per_law" "$per_disp" "$per_sup" "$sbytes" \
+    "$skind" "$verdict"
 done
 if command -v callgrind_annotate > /dev/null; then
   echo

@@ -15,8 +15,8 @@ set(LIBDOCK_C_WARNINGS
 set(LIBDOCK_MODULES
   dock_common dock_angle dock_pid dock_ilos dock_hysteresis dock_fuzzy_tables dock_params
   pure_pursuit pgcc cross_track fuzzy touchdown sideslip sliding_path
-  dock_law)
-set(LIBDOCK_SOURCES src/dock_law_core.c)
+  dock_law go_around)
+set(LIBDOCK_SOURCES src/dock_law_core.c src/go_around_phases.c)
 set(LIBDOCK_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/dock_types.h"
                     "${CMAKE_CURRENT_SOURCE_DIR}/include/libdock/libdock.h")
 foreach(_m IN LISTS LIBDOCK_MODULES)

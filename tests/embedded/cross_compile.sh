@@ -9,7 +9,9 @@
 #   - prints the -fstack-usage figure of every function and fails if a *_step function uses more
 #     than LIBDOCK_STEP_STACK_LIMIT (256) bytes or has a dynamic (or bounded dynamic) frame,
 #   - prints the worst-case stack of every *_step through its libdock callees (-fcallgraph-info=su,
-#     stack_depth.py; libm frames not included) and fails on the same limit;
+#     stack_depth.py; libm frames not included) and fails on the same limit; the go-around
+#     supervisor's step, which wraps a law's step, gets the limit plus its own 64 bytes
+#     (LIBDOCK_SUPERVISOR_STACK_BYTES, docs/go-around.md);
 #   - builds it again with the parameter names and units compiled in (-DLIBDOCK_PARAM_NAMES=ON;
 #     the cross build leaves them out by default) and prints what they cost in flash.
 #   cross_compile.sh <source-dir> <work-dir>
@@ -22,6 +24,7 @@ src="$(cd "$1" && pwd)"
 work="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 limit="${LIBDOCK_STEP_STACK_LIMIT:-256}"
+supervisor_bytes="${LIBDOCK_SUPERVISOR_STACK_BYTES:-64}"
 prefix="${ARM_NONE_EABI_PREFIX:-arm-none-eabi-}"
 for t in gcc ar nm size readelf; do
   if ! command -v "${prefix}$t" > /dev/null; then
@@ -139,7 +142,8 @@ elif [ "${#cis[@]}" -ne "$nsrc" ]; then
   echo "FAIL expected $nsrc .ci files, found ${#cis[@]}"
   status=1
 else
-  python3 "$here/stack_depth.py" "$limit" "${cis[@]}" || status=1
+  python3 "$here/stack_depth.py" "$limit" --limit "dock_go_around_step=$((limit + supervisor_bytes))" "${cis[@]}" ||
+    status=1
 fi
 echo "== flash cost of the parameter names (LIBDOCK_PARAM_NAMES=ON against the default OFF)"
 if cmake -S "$src/libdock" -B "$work/build-names" "${generator[@]}" \

@@ -7,10 +7,11 @@ a direct call. depth(f) = frame(f) + max(depth(callee)) over the callees defined
 callee that libdock does not define (libm: sinf, atan2f, ...; compiler-emitted memset) is listed by
 name, its own frame not included (it belongs to the C library of the target).
 
-    stack_depth.py <limit-bytes> <file.ci>...
+    stack_depth.py <limit-bytes> [--limit FUNCTION=BYTES]... <file.ci>...
 Prints one line per *_step: worst-case bytes, the deepest call chain, the external callees on any
-path; exits 1 when a step's worst case exceeds the limit, a frame on its paths is dynamic, or a
-call is indirect/recursive.
+path; exits 1 when a step's worst case exceeds its limit (the common one, or the one --limit gives
+that function: the go-around supervisor's step wraps a law's, docs/go-around.md), a frame on its
+paths is dynamic, or a call is indirect/recursive.
 """
 import re
 import sys
@@ -30,9 +31,20 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     limit = int(argv[1])
+    limits = {}   # function -> its own limit
+    paths = []
+    args = argv[2:]
+    while args:
+        if args[0] == "--limit" and len(args) >= 2:
+            fn, _, value = args[1].partition("=")
+            limits[fn] = int(value)
+            args = args[2:]
+        else:
+            paths.append(args[0])
+            args = args[1:]
     frames = {}   # name -> (bytes, kind)
     calls = {}    # name -> set of callee names
-    for path in argv[2:]:
+    for path in paths:
         with open(path, encoding="utf-8") as f:
             for line in f:
                 m = NODE.search(line)
@@ -80,10 +92,13 @@ def main(argv):
             status = 1
             continue
         mark = ""
+        own_limit = limits.get(fn, limit)
         if dynamic:
             mark, status = "  <- FAIL: dynamic frame on a path", 1
-        elif total > limit:
-            mark, status = "  <- FAIL: over %d bytes" % limit, 1
+        elif total > own_limit:
+            mark, status = "  <- FAIL: over %d bytes" % own_limit, 1
+        elif fn in limits:
+            mark = "  (its limit: %d bytes)" % own_limit
         path = " > ".join("%s(%d)" % (c, frames[c][0]) for c in chain)
         ext = (" / + " + ", ".join(sorted(externals))) if externals else ""
         print("   %-26s %6d %6d  %s%s%s" % (fn, frames[fn][0], total, path, ext, mark))

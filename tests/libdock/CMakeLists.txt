@@ -14,9 +14,10 @@ endfunction()
 # One suite per module, then the system-level suites: the dispatcher, the contract every law keeps
 # (run over the seven method ids), every public function's error paths, the closed-loop test.
 foreach(_t common angle pid ilos hysteresis pure_pursuit pgcc cross_track touchdown
-           fuzzy_tables fuzzy sideslip sliding_path params dock_law law_contract api_errors closed_loop)
+           fuzzy_tables fuzzy sideslip sliding_path params dock_law law_contract api_errors closed_loop go_around)
   libdock_add_check_test(test_${_t} test_${_t}.c)
 endforeach()
 target_include_directories(test_closed_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 # the contract suite reads docs/parameters.md (every law row listed with its range)
 target_compile_definitions(test_law_contract PRIVATE LIBDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_go_around PRIVATE LIBDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

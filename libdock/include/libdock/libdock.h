@@ -1,8 +1,8 @@
 /**
  * @file libdock.h
  * @brief Umbrella header: every public libdock header (common types, shared modules, the seven
- *        guidance laws, the dispatcher and the parameter tables). `#include <libdock/libdock.h>` and link
- * libdock::libdock.
+ *        guidance laws, the dispatcher, the parameter tables and the go-around supervisor). `#include
+ * <libdock/libdock.h>` and link libdock::libdock.
  */
 #ifndef LIBDOCK_LIBDOCK_H
 #define LIBDOCK_LIBDOCK_H
@@ -18,6 +18,7 @@
 #include "libdock/dock_pid.h"
 #include "libdock/dock_types.h"
 #include "libdock/fuzzy.h"
+#include "libdock/go_around.h"
 #include "libdock/pgcc.h"
 #include "libdock/pure_pursuit.h"
 #include "libdock/sideslip.h"

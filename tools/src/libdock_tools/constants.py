@@ -56,6 +56,9 @@ MODE_NAMES = {
     30: "sp-approach",
     31: "sp-slide-ilos",
     32: "sp-slide-srg",
+    90: "ga-stop",          # the go-around supervisor (go_around.h, docs/go-around.md)
+    91: "ga-turn",
+    92: "ga-outbound",
 }
 FUZZY_SECTION_BASE = 40  # fuzzy: mode 40 + k when section k (1..15) fires strongest
 
