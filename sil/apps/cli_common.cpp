@@ -30,7 +30,8 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program) {
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate) {
     app.add_option("--set", *sets,
                    "set a law parameter, METHOD.PARAM=VALUE (repeatable; a choice parameter takes its name or "
-                   "number; dock-sim --list-params METHOD shows the table)")
+                   "number; dock-sim --list-params METHOD shows the table), or one of the go-around supervisor, "
+                   "go-around.PARAM=VALUE (with --supervisor go-around)")
         ->type_name("METHOD.PARAM=VALUE")
         ->allow_extra_args(false)
         ->take_all();
@@ -45,12 +46,39 @@ void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string*
 std::vector<LawSetting> resolve_sets(const std::vector<std::string>& sets) {
     std::vector<LawSetting> out;
     try {
-        for (const std::string& s : sets)
-            out.push_back(parse_law_setting(s));
+        for (const std::string& s : sets) {
+            if (!is_supervisor_setting(s)) out.push_back(parse_law_setting(s));
+        }
         return normalise_law_settings(out);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--set: ") + e.what());
     }
+}
+
+void add_supervisor_option(CLI::App& app, std::string* supervisor) {
+    app.add_option("--supervisor", *supervisor,
+                   "wrap every law in the go-around supervisor: predict the entrance a few metres before the "
+                   "mouth, back off and try again when it predicts a miss (docs/go-around.md; its parameters: "
+                   "dock-sim --list-params go-around)")
+        ->check(CLI::IsMember({std::string(kGoAroundName)}))
+        ->type_name("go-around");
+}
+
+std::vector<SupervisorSetting> resolve_supervisor_sets(const std::vector<std::string>& sets,
+                                                       const std::string& supervisor) {
+    std::vector<SupervisorSetting> out;
+    try {
+        for (const std::string& s : sets) {
+            if (is_supervisor_setting(s)) out.push_back(parse_supervisor_setting(s));
+        }
+        out = normalise_supervisor_settings(out);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--set: ") + e.what());
+    }
+    if (!out.empty() && supervisor.empty()) {
+        throw UsageError("--set " + supervisor_setting_text(out.front()) + ": needs --supervisor go-around");
+    }
+    return out;
 }
 
 CLI::Validator positive_number() {

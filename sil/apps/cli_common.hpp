@@ -28,9 +28,18 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program);
 /// Adds --set (repeatable) and --station-estimate fixes|filtered.
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate);
 
-/// Resolves the --set texts through libdock's parameter table and normalises them (see
-/// normalise_law_settings); throws UsageError naming the option.
+/// Resolves the --set texts of the laws through libdock's parameter table and normalises them (see
+/// normalise_law_settings); the supervisor's (go-around.NAME=VALUE) are left to
+/// resolve_supervisor_sets. Throws UsageError naming the option.
 std::vector<LawSetting> resolve_sets(const std::vector<std::string>& sets);
+
+/// Adds --supervisor go-around (docs/go-around.md).
+void add_supervisor_option(CLI::App& app, std::string* supervisor);
+
+/// Resolves the --set texts of the go-around supervisor (normalise_supervisor_settings); they need
+/// --supervisor go-around. Throws UsageError naming the option.
+std::vector<SupervisorSetting> resolve_supervisor_sets(const std::vector<std::string>& sets,
+                                                       const std::string& supervisor);
 
 /// Adds --pil [FIRMWARE]: the law runs on the Cortex-M4F firmware in QEMU (docs/pil.md).
 CLI::Option* add_pil_option(CLI::App& app, std::string* firmware);

@@ -31,7 +31,7 @@ struct Line {
     double dock_speed = 0.0, time_limit = 0.0;
     bool zero_wall_time = false;
     std::vector<std::string> sets;
-    std::string pil;
+    std::string pil, supervisor;
 };
 
 void build(CLI::App& app, Line* l) {
@@ -60,8 +60,10 @@ void build(CLI::App& app, Line* l) {
     app.add_flag("--zero-wall-time", l->zero_wall_time, "write wall_time_s = 0 (byte-comparable logs)");
     sil::cli::add_law_options(app, &l->sets, &l->station_estimate);
     sil::cli::add_pil_option(app, &l->pil);
-    app.add_option("--list-params", l->list_params, "print the parameter table of a method (units, ranges, defaults)")
-        ->type_name("METHOD");
+    sil::cli::add_supervisor_option(app, &l->supervisor);
+    app.add_option("--list-params", l->list_params,
+                   "print the parameter table of a method, or of the go-around supervisor (units, ranges, defaults)")
+        ->type_name("METHOD|go-around");
 }
 
 sil::RunSpec spec_of(const Line& l) {
@@ -93,6 +95,8 @@ sil::RunSpec spec_of(const Line& l) {
         }
     }
     spec.station_estimate = l.station_estimate;
+    spec.supervisor = l.supervisor;
+    spec.supervisor_settings = sil::cli::resolve_supervisor_sets(l.sets, l.supervisor);
     return spec;
 }
 
@@ -119,6 +123,10 @@ int main(int argc, char** argv) {
     if (parsed >= 0) return parsed;
     sil::RunSpec spec;
     try {
+        if (l.list_params == sil::kGoAroundName) {
+            std::fputs(sil::supervisor_param_table_text().c_str(), stdout);
+            return 0;
+        }
         if (!l.list_params.empty()) {
             int id = 0;
             try {

@@ -41,7 +41,7 @@ struct Line {
     long long throttle_ms = 0;
     bool full = false, log_failures = false, force_new = false, quiet = false;
     std::vector<std::string> log_runs, sets;
-    std::string pil;
+    std::string pil, supervisor;
 };
 
 void build(CLI::App& app, Line* l) {
@@ -73,6 +73,7 @@ void build(CLI::App& app, Line* l) {
     request.push_back(app.get_option("--station-estimate"));
     for (CLI::Option* o : request)
         full->excludes(o);
+    cli::add_supervisor_option(app, &l->supervisor);
     app.add_option("--jobs,-j", l->jobs, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
     app.add_flag("--log-failures", l->log_failures,
                  "write a full event log DIR/runs/<run>.lcmlog of every run that does not dock (the run is repeated "
@@ -109,6 +110,8 @@ RunFunction pil_run(const RunFunction& run, const PilEndpoint& pil) {
 // The request of a parsed line; throws std::invalid_argument (a usage error).
 SweepRequest request_of(const Line& l) {
     SweepRequest r = protocol_request();
+    r.supervisor = l.supervisor;
+    r.supervisor_settings = cli::resolve_supervisor_sets(l.sets, l.supervisor);
     if (l.full) return r;
     if (l.trials == 0)
         throw cli::UsageError("say how many trials (--trials N) or ask for the survey's protocol (--full)");

@@ -105,6 +105,8 @@ GuidanceConfig guidance_config(const RunSpec& spec, double u_dock, const LowLeve
     g.yaw_rate_max_radps = control.yaw_rate_max_radps;
     g.law_settings = spec.law_settings;
     g.pil = spec.pil;
+    g.go_around = !spec.supervisor.empty();
+    g.supervisor_settings = spec.supervisor_settings;
     return g;
 }
 
@@ -256,7 +258,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
     check_start(spec, station, vehicle);
     const double time_limit = (spec.time_limit_s > 0.0)
                                   ? spec.time_limit_s
-                                  : automatic_time_limit_s(std::hypot(start.x_m, start.y_m), u_dock);
+                                  : spec_automatic_time_limit_s(spec, std::hypot(start.x_m, start.y_m), u_dock);
     const LoopSteps steps = loop_steps(kPlantStepS, time_limit);
     const LowLevelControlParams cparams = controller_params_for(vehicle, loop_rates::kControlPeriodS);
     VehicleSide vehicle_side(bus, spec.level, navigation_prior(spec.level, start, seed), station_mode,

@@ -29,7 +29,9 @@ struct RunSpec {
     PilEndpoint pil;                       ///< processor-in-the-loop: the law runs on the firmware (docs/pil.md)
     std::vector<LawSetting> law_settings;  ///< law parameters away from libdock's defaults, applied after them
     std::string station_estimate =
-        "fixes";  ///< Levels 2/3: "fixes", "fixes-gated" or "filtered" (sil::StationEstimate)
+        "fixes";             ///< Levels 2/3: "fixes", "fixes-gated" or "filtered" (sil::StationEstimate)
+    std::string supervisor;  ///< "" (the law alone) or "go-around" (libdock/go_around.h, docs/go-around.md)
+    std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
 };
 
 }  // namespace sil

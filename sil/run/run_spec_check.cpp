@@ -7,6 +7,7 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/vehicle/law_settings.hpp"
 
 namespace sil {
 
@@ -15,7 +16,7 @@ double run_time_limit_bound_s(const RunSpec& spec) {
     const double u_dock = spec.dock_speed_mps > 0.0 ? spec.dock_speed_mps : level_dock_speed_mps(spec.level);
     const double p = spec.level == 1 ? start_perturbation::kPositionM : 0.0;
     const double distance = std::hypot(std::fabs(spec.start_x_m) + p, std::fabs(spec.start_y_m) + p);
-    return automatic_time_limit_s(distance, u_dock);
+    return spec_automatic_time_limit_s(spec, distance, u_dock);
 }
 
 void check_run_spec(const RunSpec& s) {
@@ -48,6 +49,13 @@ void check_run_spec(const RunSpec& s) {
            (s.dock_speed_mps >= run_caps::kMinDockSpeedMps && s.dock_speed_mps <= run_caps::kMaxDockSpeedMps)))) {
         bad("docking speed must be 0 (the level's default) or within " + format_number(run_caps::kMinDockSpeedMps) +
             ".." + format_number(run_caps::kMaxDockSpeedMps) + " m/s (got " + format_number(s.dock_speed_mps) + ")");
+    }
+    if (!s.supervisor.empty() && s.supervisor != kGoAroundName) {
+        bad("supervisor must be 'go-around' or none (got '" + s.supervisor + "')");
+    }
+    if (s.supervisor.empty() && !s.supervisor_settings.empty()) bad("go-around settings without the supervisor");
+    if (!s.supervisor.empty() && s.pil.enabled()) {
+        bad("the go-around supervisor does not run on the PIL firmware");
     }
     if (!(std::isfinite(s.time_limit_s) && s.time_limit_s >= 0.0)) {
         bad("time limit must be 0 (automatic) or > 0 s (got " + format_number(s.time_limit_s) + ")");

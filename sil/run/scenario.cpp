@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sil/base/angle.hpp"
+#include "sil/vehicle/law_settings.hpp"
 
 namespace sil {
 
@@ -24,6 +25,21 @@ double automatic_time_limit_s(double distance_m, double dock_speed_mps) {
         throw std::invalid_argument("automatic_time_limit_s: need a finite distance >= 0 and a docking speed > 0");
     }
     return distance_m / dock_speed_mps * time_limit::kTimeLimitFactor + time_limit::kTimeLimitMarginS;
+}
+
+double spec_automatic_time_limit_s(const RunSpec& spec, double distance_m, double dock_speed_mps) {
+    const double base = automatic_time_limit_s(distance_m, dock_speed_mps);
+    if (spec.supervisor.empty()) {
+        if (!spec.supervisor_settings.empty()) throw std::invalid_argument("supervisor settings without a supervisor");
+        return base;
+    }
+    if (spec.supervisor != kGoAroundName) {
+        throw std::invalid_argument("supervisor must be '' or 'go-around' (got '" + spec.supervisor + "')");
+    }
+    const SupervisorPlan plan = supervisor_plan(spec.supervisor_settings);
+    const double per_attempt_s =
+        dock_speed_mps / plan.stop_decel_mps2 + kPi / plan.turn_rate_radps + 2.0 * plan.standoff_m / dock_speed_mps;
+    return base + static_cast<double>(plan.max_attempts - 1) * time_limit::kTimeLimitFactor * per_attempt_s;
 }
 
 int protocol_current_index(double current_x_mps, double current_y_mps) {

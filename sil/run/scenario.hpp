@@ -5,6 +5,7 @@
 
 #include "sil/base/angle.hpp"
 #include "sil/plant/vehicle_params.hpp"
+#include "sil/run/run_spec.hpp"
 #include "sil/vehicle/low_level_control.hpp"
 
 namespace sil {
@@ -34,6 +35,13 @@ double level_dock_speed_mps(int level);
 
 /// The automatic time limit: distance / u_dock * 1.5 + 60 s.
 double automatic_time_limit_s(double distance_m, double dock_speed_mps);
+
+/// The automatic time limit of a spec from its start distance: automatic_time_limit_s, plus with
+/// the go-around supervisor the time of its extra attempts, (max_attempts - 1) * 1.5 *
+/// (u_dock / stop_decel + pi / turn_rate + 2 standoff / u_dock): each extra attempt stops, turns in
+/// place, flies out to the stand-off point and approaches again from it (docs/go-around.md). Throws
+/// std::invalid_argument for an unknown supervisor or settings libdock refuses.
+double spec_automatic_time_limit_s(const RunSpec& spec, double distance_m, double dock_speed_mps);
 
 /// The protocol grid index of a current (9 x 9, -0.4..0.4 step 0.1 on both axes, index
 /// i_u * 9 + i_v as in sil::SweepRequest) if it lies on the grid within 1e-9 m/s, else -1.

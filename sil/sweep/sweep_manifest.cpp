@@ -138,6 +138,13 @@ std::string manifest_json(const SweepRequest& r) {
     j["law_settings"] = settings_list(r);
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
+    if (!r.supervisor.empty()) {  // only then: a sweep without it keeps the layout of before
+        j["supervisor"] = r.supervisor;
+        std::vector<std::string> sup;
+        for (const SupervisorSetting& x : r.supervisor_settings)
+            sup.push_back(supervisor_setting_text(x));
+        j["supervisor_settings"] = sup;
+    }
     j["run_count"] = r.run_count();
     j["results_log"] = "results.lcmlog";
     j["results_channel"] = kResultsChannel;
@@ -209,6 +216,23 @@ SweepRequest parse_manifest(const std::string& text) {
     r.station_estimate = string_of(doc, "station_estimate");
     // "guidance" came after the first version-2 manifests: absent means the host library
     r.guidance = doc.contains("guidance") ? string_of(doc, "guidance") : std::string("host");
+    // "supervisor" (and its settings) only in a sweep that asked for one (docs/go-around.md)
+    if (doc.contains("supervisor")) {
+        r.supervisor = string_of(doc, "supervisor");
+        if (r.supervisor != kGoAroundName) fail("\"supervisor\" is not \"go-around\"");
+        std::vector<std::string> sup;
+        for (const json& v : array(doc, "supervisor_settings")) {
+            if (!v.is_string()) fail("\"supervisor_settings\" holds a non-string");
+            sup.push_back(v.get<std::string>());
+        }
+        try {
+            r.supervisor_settings = parse_supervisor_settings_list(sup);
+        } catch (const std::invalid_argument& e) {
+            fail(std::string("\"supervisor_settings\": ") + e.what());
+        }
+    } else if (doc.contains("supervisor_settings")) {
+        fail("\"supervisor_settings\" without \"supervisor\"");
+    }
     try {
         validate_request(r);
     } catch (const std::invalid_argument& e) {
@@ -272,6 +296,14 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         d.push_back("station estimate: manifest " + a.station_estimate + ", request " + b.station_estimate);
     }
     if (a.guidance != b.guidance) d.push_back("guidance: manifest " + a.guidance + ", request " + b.guidance);
+    const auto sup = [](const SweepRequest& r) {
+        return r.supervisor.empty()
+                   ? std::string("none")
+                   : r.supervisor + (r.supervisor_settings.empty()
+                                         ? std::string()
+                                         : " (" + supervisor_settings_text(r.supervisor_settings) + ")");
+    };
+    if (sup(a) != sup(b)) d.push_back("supervisor: manifest " + sup(a) + ", request " + sup(b));
     return d;
 }
 

@@ -175,6 +175,15 @@ void validate_request(const SweepRequest& r) {
     if (r.guidance != "host" && r.guidance != "pil") {
         throw std::invalid_argument("guidance must be 'host' or 'pil' (got '" + r.guidance + "')");
     }
+    if (!r.supervisor.empty() && r.supervisor != kGoAroundName) {
+        throw std::invalid_argument("supervisor must be 'go-around' (got '" + r.supervisor + "')");
+    }
+    if (r.supervisor.empty() && !r.supervisor_settings.empty()) {
+        throw std::invalid_argument("go-around settings (--set go-around.NAME=VALUE) need --supervisor go-around");
+    }
+    if (!r.supervisor.empty() && r.guidance == "pil") {
+        throw std::invalid_argument("the go-around supervisor does not run on the PIL firmware (--pil)");
+    }
     if (r.run_count() > kMaxRunCount) {
         throw std::invalid_argument("the request has " +
                                     (r.run_count() == std::numeric_limits<std::size_t>::max()
@@ -198,6 +207,8 @@ void validate_request(const SweepRequest& r) {
         spec.start_y_m = r.start_y_m;
         spec.start_heading_rad = r.start_heading_rad;
         spec.station_estimate = r.station_estimate;
+        spec.supervisor = r.supervisor;
+        spec.supervisor_settings = r.supervisor_settings;
         try {
             check_run_spec(spec);
         } catch (const std::invalid_argument& e) {
@@ -266,6 +277,8 @@ RunSpec make_run_spec(const SweepRequest& request, const WorkItem& item) {
         if (l.method_id == item.key.method_id) s.law_settings.push_back(l);
     }
     s.station_estimate = request.station_estimate;
+    s.supervisor = request.supervisor;
+    s.supervisor_settings = request.supervisor_settings;
     return s;
 }
 

@@ -53,7 +53,9 @@ struct SweepRequest {
     std::string station_estimate =
         "fixes";  ///< Levels 2/3 station position source: "fixes", "fixes-gated" or "filtered"
     std::string guidance =
-        "host";  ///< where the laws run: "host" (libdock in the bench) or "pil" (the firmware, docs/pil.md)
+        "host";              ///< where the laws run: "host" (libdock in the bench) or "pil" (the firmware, docs/pil.md)
+    std::string supervisor;  ///< "" (the laws alone) or "go-around" (docs/go-around.md)
+    std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
 
     std::size_t grid_size() const { return currents_u_mps.size() * currents_v_mps.size(); }
     /// levels x methods x grid x trials (saturates at SIZE_MAX instead of wrapping).

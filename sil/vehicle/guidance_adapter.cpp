@@ -10,6 +10,7 @@
 
 #include "libdock/dock_law.h"  // C header with its own extern "C" guard
 #include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 #include "sil/pil/pil_session.hpp"
 
 namespace sil {
@@ -67,6 +68,10 @@ struct GuidanceAdapter::Impl {
     GuidanceConfig config;
     dock_law_params_t params{};
     dock_law_state_t state{};
+    dock_go_around_params_t ga_params{};  // the supervisor (config.go_around)
+    dock_go_around_state_t ga_state{};
+    std::int32_t last_mode = DOCK_MODE_UNINIT;
+    int attempts = 1;
     std::unique_ptr<PilSession> pil;  // processor-in-the-loop: the law runs on the firmware
 
     // Every row of the law's parameter table as (index, value): what the firmware is sent.
@@ -116,6 +121,28 @@ GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl)
         throw std::invalid_argument("guidance: libdock refused method " + std::to_string(config.method_id) + ": " +
                                     status_text(st));
     }
+    if (config.go_around) {
+        const dock_param_desc_t* rows = nullptr;
+        uint32_t count = 0;
+        (void)dock_go_around_param_table(&rows, &count);
+        st = dock_go_around_default_params(&impl_->ga_params);
+        impl_->ga_params.dt_s = static_cast<float>(config.dt_s);
+        // The U-turn's reach comes from the vehicle's yaw-rate limit (as the touchdown law's r_max).
+        impl_->ga_params.turn_rate_radps = static_cast<float>(config.yaw_rate_max_radps);
+        for (const SupervisorSetting& s : config.supervisor_settings) {
+            if (st == DOCK_OK) st = dock_param_table_set(rows, count, &impl_->ga_params, s.index, s.value);
+        }
+        if (st == DOCK_OK) st = dock_go_around_init(&impl_->ga_state, &impl_->ga_params);
+        if (st != DOCK_OK) {
+            throw std::invalid_argument("guidance: libdock refused the go-around supervisor's parameters: " +
+                                        status_text(st));
+        }
+        if (config.pil.enabled()) {
+            throw std::invalid_argument("guidance: the go-around supervisor does not run on the PIL firmware");
+        }
+    } else if (!config.supervisor_settings.empty()) {
+        throw std::invalid_argument("guidance: supervisor settings without the go-around supervisor");
+    }
     if (config.pil.enabled()) {
         impl_->pil.reset(new PilSession(config.pil, static_cast<std::uint8_t>(config.method_id), impl_->param_rows()));
     }
@@ -125,8 +152,13 @@ GuidanceAdapter::~GuidanceAdapter() = default;
 
 const GuidanceConfig& GuidanceAdapter::config() const { return impl_->config; }
 
+int GuidanceAdapter::attempts() const { return impl_->attempts; }
+
 void GuidanceAdapter::reset() {
     (void)dock_law_reset(&impl_->state);
+    if (impl_->config.go_around) (void)dock_go_around_reset(&impl_->ga_state);
+    impl_->last_mode = DOCK_MODE_UNINIT;
+    impl_->attempts = 1;
     if (impl_->pil) {
         try {
             (void)impl_->pil->reset();
@@ -148,8 +180,14 @@ dock::guidance_ref_t GuidanceAdapter::step(const dock::nav_estimate_t& nav) {
         } catch (const PilError& e) {
             throw GuidanceFault(e.what());
         }
+    } else if (impl_->config.go_around) {
+        st = dock_go_around_step(&impl_->ga_state, &impl_->ga_params, &impl_->state, &impl_->params, &in, &out);
     } else {
         st = dock_law_step(&impl_->state, &impl_->params, &in, &out);
+    }
+    if (st == DOCK_OK) {
+        if (impl_->last_mode == DOCK_MODE_GA_OUTBOUND && out.mode != DOCK_MODE_GA_OUTBOUND) ++impl_->attempts;
+        impl_->last_mode = out.mode;
     }
     dock::guidance_ref_t ref{};
     ref.utime = nav.utime;

@@ -5,6 +5,8 @@
 // returns the result as a dock::guidance_ref_t (method, mode, flags, status, references).
 // With a PIL endpoint the step runs on the firmware instead (docs/pil.md): the same params, sent
 // row by row from libdock's descriptor table, and the same dock_input_t, over sil::PilLink.
+// With the go-around supervisor (libdock/go_around.h, docs/go-around.md) the law's step goes
+// through dock_go_around_step, which wraps the law through the dispatcher.
 #pragma once
 
 #include <memory>
@@ -27,6 +29,8 @@ struct GuidanceConfig {
     double yaw_rate_max_radps = 0.2;       ///< r_max of the low-level controller, given to the touchdown law [rad/s]
     std::vector<LawSetting> law_settings;  ///< parameters set away from libdock's defaults (applied after them)
     PilEndpoint pil;                       ///< processor-in-the-loop: when pil.enabled(), the law runs on the firmware
+    bool go_around = false;                ///< wrap the law in the go-around supervisor
+    std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
 };
 
 /// A processor-in-the-loop link or firmware failure during a step (the run's outcome is
@@ -50,8 +54,12 @@ class GuidanceAdapter {
     /// PIL: the first step starts the firmware; a link or firmware failure throws GuidanceFault.
     dock::guidance_ref_t step(const dock::nav_estimate_t& nav);
 
-    /// Resets the law's integrators and phase.
+    /// Resets the law's integrators and phase (and the supervisor's).
     void reset();
+
+    /// Approaches begun so far: 1 without the supervisor; with it 1 + the hand-backs at the
+    /// stand-off point seen in the outputs (a step whose mode leaves DOCK_MODE_GA_OUTBOUND).
+    int attempts() const;
 
     const GuidanceConfig& config() const;
 

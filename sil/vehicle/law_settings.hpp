@@ -1,6 +1,7 @@
 // User-set law parameters (`--set METHOD.PARAM=VALUE`), resolved through libdock's parameter
 // descriptor table (libdock/include/libdock/dock_params.h): parsing, checking with the law's own
-// validation, the canonical text of run_result_t::law_settings and the --list-params table.
+// validation, the canonical text of run_result_t::law_settings and the --list-params table; and
+// the same for the go-around supervisor's table (`--set go-around.PARAM=VALUE`, go_around.h).
 #pragma once
 
 #include <cstdint>
@@ -55,5 +56,44 @@ std::string law_setting_text(const LawSetting& setting);
 /// The table of a method for `dock-sim --list-params METHOD`: one line per parameter with unit,
 /// range (or the choices) and default.
 std::string law_param_table_text(int method_id);
+
+// ---- the go-around supervisor (libdock/go_around.h) ----------------------------------------
+
+/// The supervisor's name on the command line, in --set and in the manifest: "go-around".
+extern const char* const kGoAroundName;
+
+/// One supervisor parameter set away from its default (`--set go-around.PARAM=VALUE`).
+struct SupervisorSetting {
+    std::uint32_t index = 0;  ///< row of the supervisor's table (dock_go_around_param_table)
+    float value = 0.0f;
+};
+
+/// True when text names the supervisor ("go-around.PARAM=VALUE").
+bool is_supervisor_setting(const std::string& text);
+/// Parses "go-around.PARAM=VALUE"; throws std::invalid_argument as parse_law_setting does.
+SupervisorSetting parse_supervisor_setting(const std::string& text);
+/// The last setting of a parameter wins, defaults dropped, table order; then the whole set is
+/// checked with libdock's dock_go_around_param_check (its rules included); throws
+/// std::invalid_argument naming the parameter and its range.
+std::vector<SupervisorSetting> normalise_supervisor_settings(const std::vector<SupervisorSetting>& settings);
+/// "go-around.param=value"
+std::string supervisor_setting_text(const SupervisorSetting& setting);
+/// The texts joined by ';' in the order given.
+std::string supervisor_settings_text(const std::vector<SupervisorSetting>& settings);
+/// Parses the manifest's list back (canonical form required); throws std::invalid_argument.
+std::vector<SupervisorSetting> parse_supervisor_settings_list(const std::vector<std::string>& items);
+/// `dock-sim --list-params go-around`.
+std::string supervisor_param_table_text();
+
+/// What the run needs of the supervisor's parameters (defaults, then the settings): for its
+/// automatic time limit (sil/run/scenario.hpp).
+struct SupervisorPlan {
+    int max_attempts = 1;          ///< most approaches [count]
+    double standoff_m = 0.0;       ///< stand-off distance [m]
+    double stop_decel_mps2 = 0.0;  ///< deceleration of a stop [m/s^2]
+    double turn_rate_radps = 0.0;  ///< the turn in place's rate [rad/s]
+};
+/// The plan of a set of (normalised) settings; throws std::invalid_argument when libdock refuses them.
+SupervisorPlan supervisor_plan(const std::vector<SupervisorSetting>& settings);
 
 }  // namespace sil

@@ -41,3 +41,8 @@ set_tests_properties(sil.corruption_suite_fake PROPERTIES LABELS "sil;corruption
 add_test(NAME sil.corruption_suite
   COMMAND "${LIBDOCK_PYTHON}" "${_corruption}" "$<TARGET_FILE:dock-sweep>" "${CMAKE_CURRENT_BINARY_DIR}/corruption_real" --quick)
 set_tests_properties(sil.corruption_suite PROPERTIES LABELS "sil;corruption" TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# test_sweep_kinds: the request beyond the protocol's kind (the go-around supervisor), fake runs.
+sil_add_check_test(test_sweep_kinds "${CMAKE_CURRENT_LIST_DIR}/test_sweep_kinds.cpp")
+target_link_libraries(test_sweep_kinds PRIVATE sil_cli)
+target_include_directories(test_sweep_kinds PRIVATE "${CMAKE_CURRENT_LIST_DIR}")

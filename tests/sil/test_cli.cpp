@@ -80,6 +80,18 @@ START_TEST(test_usage_errors) {
          "--set pgcc.lookahead_m=3: not a parameter of --method pure-pursuit"},
         {"--method sliding-path --set sliding-path.srg_enter_half_width_m=0.9",
          "the settings of sliding-path (sliding-path.srg_enter_half_width_m=0.9) break a rule between its parameters"},
+        // the go-around supervisor (docs/go-around.md)
+        {"--method pgcc --supervisor go-round", "--supervisor: go-round not in {go-around}"},
+        {"--method pgcc --set go-around.max_attempts=2",
+         "--set go-around.max_attempts=2: needs --supervisor go-around"},
+        {"--method pgcc --supervisor go-around --set go-around.max_attempts=12",
+         "go-around.max_attempts=12: outside the allowed range; max_attempts (range 1 .. 9 1, default 3)"},
+        {"--method pgcc --supervisor go-around --set go-around.max_attempts=2.5",
+         "the settings of go-around put max_attempts out of its allowed range"},
+        {"--method pgcc --supervisor go-around --set go-around.standoff_m=2",
+         "break a rule between its parameters: standoff_m must exceed"},
+        {"--method pgcc --supervisor go-around --set go-around.nope=1", "go-around has no parameter 'nope'"},
+        {"--method pgcc --supervisor go-around --set go-around.dt_s=0.2", "go-around.dt_s is the guidance period"},
     };
     for (const auto& c : cases) {
         const Result r = run(c.args);
@@ -88,6 +100,21 @@ START_TEST(test_usage_errors) {
                       r.output.c_str());
         ck_assert_msg(contains(r.output, "dock-sim: "), "'%s': no program prefix", c.args);
     }
+}
+END_TEST
+
+// The supervisor's table, and a supervised run whose summary line shows it went around (pure
+// pursuit in a cross current, docs/go-around.md).
+START_TEST(test_supervisor) {
+    Result r = run("--list-params go-around");
+    ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert(contains(r.output, "go-around parameters (--set go-around.NAME=VALUE):"));
+    ck_assert(contains(r.output, "max_attempts"));
+    ck_assert(contains(r.output, "standoff_m"));
+    r = run("--method pure-pursuit --current 0.3,0.4 --start -60,0,0 --supervisor go-around --set "
+            "go-around.max_attempts=2");
+    ck_assert_msg(r.code == 0, "exit %d: %s", r.code, r.output.c_str());
+    ck_assert_msg(contains(r.output, "method=pure-pursuit"), "%s", r.output.c_str());
 }
 END_TEST
 
@@ -181,6 +208,7 @@ int main(int argc, char** argv) {
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_usage_errors);
     tcase_add_test(tc, test_run_failures);
+    tcase_add_test(tc, test_supervisor);
     tcase_add_test(tc, test_help_and_run);
     suite_add_tcase(s, tc);
     SRunner* sr = srunner_create(s);

@@ -14,3 +14,4 @@ sil_add_check_test(test_guidance "${CMAKE_CURRENT_LIST_DIR}/test_guidance.cpp")
            COMMAND "${LIBDOCK_PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/read_log.py" $<TARGET_FILE:dock-sim>
                    "${LIBDOCK_LCMTYPES_PYTHON_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(sil.dock_sim_log_python PROPERTIES LABELS "sil" TIMEOUT 120)
+sil_add_check_test(test_go_around_runs "${CMAKE_CURRENT_LIST_DIR}/test_go_around_runs.cpp")

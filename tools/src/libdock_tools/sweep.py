@@ -135,6 +135,18 @@ def check_manifest(m, mpath):
         bad('"station_estimate" is not "fixes", "fixes-gated" or "filtered"')
     if m.get("guidance", "host") not in ("host", "pil"):
         bad('"guidance" is not "host" or "pil"')
+    # the go-around supervisor, only in a sweep that asked for it (docs/go-around.md)
+    if "supervisor" in m:
+        if m["supervisor"] != "go-around":
+            bad('"supervisor" is not "go-around"')
+        sup = m.get("supervisor_settings")
+        if not isinstance(sup, list) or not all(isinstance(x, str) and x.startswith("go-around.") and "=" in x
+                                                for x in sup):
+            bad('"supervisor_settings" is not a list of "go-around.param=value" strings')
+        if m.get("guidance", "host") == "pil":
+            bad('"supervisor" with "guidance": "pil" (the supervisor does not run on the firmware)')
+    elif "supervisor_settings" in m:
+        bad('"supervisor_settings" without "supervisor"')
     count = len(m["levels"]) * len(ids) * len(u) * len(v) * trials
     if m.get("run_count") != count or not _is_int(m.get("run_count")):
         bad(f"run_count {m.get('run_count')!r} does not match its own request ({count})")
