@@ -148,10 +148,10 @@ int main(int argc, char** argv) {
         sil::check_run_spec(spec);  // before anything is written
         const dock::run_result_t r = sil::run_one(spec);
         std::printf("method=%s level=%d current=%.3f,%.3f current_index=%d trial=%d outcome=%s mouth_crossed=%d "
-                    "mouth_y=%.4f m mouth_heading=%.3f deg sim_time=%.2f s wall_time=%.4f s\n",
+                    "mouth_y=%.4f m mouth_heading=%.3f deg attempts=%d sim_time=%.2f s wall_time=%.4f s\n",
                     r.method.c_str(), r.level, r.current_x_mps, r.current_y_mps, r.current_index, r.trial,
                     r.outcome_name.c_str(), r.mouth_crossed, r.mouth_nose_y_m, r.mouth_heading_rad * 180.0 / sil::kPi,
-                    r.sim_time_s, r.wall_time_s);
+                    r.attempts, r.sim_time_s, r.wall_time_s);
         if (!r.law_settings.empty()) std::printf("law_settings=%s\n", r.law_settings.c_str());
         if (spec.pil.report) print_pil(*spec.pil.report);
     } catch (const std::invalid_argument& e) {

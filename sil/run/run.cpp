@@ -114,7 +114,7 @@ GuidanceConfig guidance_config(const RunSpec& spec, double u_dock, const LowLeve
 dock::run_result_t result_skeleton(const RunSpec& spec, uint64_t seed, double u_dock, const StartState& start,
                                    StationEstimate station_mode, double vehicle_mass_kg, double time_limit_s) {
     dock::run_result_t r{};
-    r.schema_version = 2;
+    r.schema_version = static_cast<int16_t>(kRunResultSchemaVersion);
     r.method = method_name(spec.method_id);
     r.method_id = static_cast<int8_t>(spec.method_id);
     r.level = static_cast<int8_t>(spec.level);
@@ -270,6 +270,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
     // ---- the loop, then the result (the event log's last event)
     const LoopEnd end = run_loop(steps, bus, log.get(), plant_side, vehicle_side, recorder);
     finish_result(r, recorder, end, plant_side.truth(), steps.dt_s, spec.zero_wall_time, wall_start);
+    r.attempts = static_cast<int8_t>(vehicle_side.attempts());
     if (log) {
         log->set_time(end.step * steps.dt_us);
         bus.publish(channel::kRunResult, r);

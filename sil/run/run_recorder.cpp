@@ -160,6 +160,12 @@ const StepCrossings& RunRecorder::on_plant_step(const PlantTruth& prev, const Pl
         const double fb = f0 + seg_hi * (f1 - f0);
         impulse_ns_ += 0.5 * (fa + fb) * (seg_hi - seg_lo) * dt_s_;
     }
+    if (stepped) {  // the surge thrusters' effort, trapezoid over the step
+        effort_ns_ += 0.5 *
+                      (std::fabs(prev.thrust_n[0]) + std::fabs(prev.thrust_n[1]) + std::fabs(now.thrust_n[0]) +
+                       std::fabs(now.thrust_n[1])) *
+                      dt_s_;
+    }
     if (now.contact_count > 0) {
         ++contact_steps_;
         peak_contact_n_ = std::max(peak_contact_n_, now.contact_force_n);
@@ -201,6 +207,7 @@ void RunRecorder::fill(dock::run_result_t& r) const {
         r.throat_speed_mps = c.speed_mps;
     }
     r.thruster_impulse_ns = impulse_ns_;
+    r.thruster_effort_ns = effort_ns_;
     r.peak_contact_force_n = peak_contact_n_;
     r.contact_steps = static_cast<std::int32_t>(std::min<std::int64_t>(contact_steps_, INT32_MAX));
 }

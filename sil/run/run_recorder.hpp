@@ -1,7 +1,7 @@
 // What a run records of the plant, and how it ends (docs/sil-loop.md): the section crossings of
 // the nose (interpolated within the plant step), the thrusters' surge impulse between them, the
-// contact statistics, and the outcome rules. sil::RunRecorder is fed the plant's truth after every
-// plant step and writes its part of dock::run_result_t.
+// surge thrusters' effort over the run, the contact statistics, and the outcome rules. sil::RunRecorder is fed the
+// plant's truth after every plant step and writes its part of dock::run_result_t.
 #pragma once
 
 #include <cstdint>
@@ -127,7 +127,7 @@ class RunRecorder {
     /// limit allows). Returns true when the run ends, with *outcome set.
     bool check(double t_s, const PlantTruth& now, bool at_limit, Outcome* outcome);
 
-    /// Writes the sections, the impulse and the contact statistics into r.
+    /// Writes the sections, the impulse, the effort and the contact statistics into r.
     void fill(dock::run_result_t& r) const;
 
   private:
@@ -140,6 +140,7 @@ class RunRecorder {
     Crossing mouth_{};
     Crossing throat_{};
     double impulse_ns_ = 0.0;  // m_T: thrusters' surge impulse from the mouth to the throat crossing
+    double effort_ns_ = 0.0;   // integral of |T_port| + |T_starboard| over the run (trapezoid) [N s]
     std::int64_t contact_steps_ = 0;
     double peak_contact_n_ = 0.0;
 };

@@ -12,6 +12,7 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
+#include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/sweep/sweep_dir.hpp"
 #include "sil/vehicle/law_settings.hpp"
@@ -25,9 +26,12 @@ namespace {
 
 using namespace results_log;
 
-// LCM fingerprint of the schema 1 layout of dock.run_result_t (lcmtypes/run_result_t.lcm before
-// schema 2), recognised so that an old results log is refused by name instead of as damage.
+// LCM fingerprints of the schema 1 and schema 2 layouts of dock.run_result_t
+// (lcmtypes/run_result_t.lcm before schema 2 and 3), recognised so that an old results log is
+// refused by name instead of as damage.
 constexpr std::uint64_t kRunResultSchema1Hash = 0xc697ed15ddaaae2dULL;
+constexpr std::uint64_t kRunResultSchema2Hash = 0xe2918e204d352c46ULL;
+constexpr int kMaxAttempts = 9;              // DOCK_GO_AROUND_MAX_ATTEMPTS (libdock/go_around.h)
 constexpr double kCurrentTolerance = 1e-9;   // [m/s], as the grid's rounding
 constexpr double kStartTolerance = 1e-9;     // [m]
 constexpr double kHeadingTolerance = 1e-12;  // [rad]
@@ -65,7 +69,10 @@ bool all_zero(std::initializer_list<double> v) {
 }  // namespace
 
 std::string check_result_fields(const dock::run_result_t& r) {
-    if (r.schema_version != 2) return "schema_version " + std::to_string(r.schema_version) + " is not 2";
+    if (r.schema_version != kRunResultSchemaVersion) {
+        return "schema_version " + std::to_string(r.schema_version) + " is not " +
+               std::to_string(kRunResultSchemaVersion);
+    }
     if (r.level < 1 || r.level > 3) return "level " + std::to_string(r.level) + " is not 1, 2 or 3";
     std::string name;
     try {
@@ -117,6 +124,7 @@ std::string check_result_fields(const dock::run_result_t& r) {
                               r.vehicle_mass_kg,
                               r.thruster_impulse_ns,
                               r.peak_contact_force_n,
+                              r.thruster_effort_ns,
                               r.final_x_m,
                               r.final_y_m,
                               r.final_heading_rad,
@@ -139,6 +147,10 @@ std::string check_result_fields(const dock::run_result_t& r) {
     if (r.trial < 0) return "trial " + std::to_string(r.trial) + " is negative";
     if (r.current_index < -1) return "current index " + std::to_string(r.current_index) + " is below -1";
     if (r.contact_steps < 0) return "contact steps " + std::to_string(r.contact_steps) + " is negative";
+    if (r.thruster_effort_ns < 0.0) return "negative thruster effort";
+    if (r.attempts < 1 || r.attempts > kMaxAttempts) {
+        return "attempts " + std::to_string(r.attempts) + " is not 1.." + std::to_string(kMaxAttempts);
+    }
     if (std::fabs(r.current_x_mps) > 5.0 || std::fabs(r.current_y_mps) > 5.0) return "current beyond +-5 m/s";
     if (std::fabs(r.start_x_m) > run_caps::kMaxStartDistanceM + kLevel1PositionM ||
         std::fabs(r.start_y_m) > run_caps::kMaxStartDistanceM + kLevel1PositionM) {
@@ -184,6 +196,11 @@ std::string check_result_against(const dock::run_result_t& r, const WorkList& wo
     if (r.station_estimate != estimate) {
         return "run " + to_string(key) + " has station estimate '" + printable(r.station_estimate) +
                "', the manifest '" + estimate + "'";
+    }
+    const int most = q.supervisor.empty() ? 1 : supervisor_plan(q.supervisor_settings).max_attempts;
+    if (r.attempts > most) {
+        return "run " + to_string(key) + " made " + std::to_string(r.attempts) + " attempts, the manifest allows " +
+               std::to_string(most);
     }
     const std::string settings = law_settings_text(make_run_spec(q, w).law_settings);
     if (r.law_settings != settings) {
@@ -231,8 +248,13 @@ ResultsLogScan scan_results(const unsigned char* d, std::size_t size, const std:
                 } else if (data_len >= 8 && be(payload, 8) == kRunResultSchema1Hash) {
                     throw std::runtime_error(name +
                                              ": a schema 1 results log (written by an older dock-sweep, before the "
-                                             "entrance recorded the vehicle's {B} pose); this build reads schema 2: "
+                                             "entrance recorded the vehicle's {B} pose); this build reads schema 3: "
                                              "use another --out directory (the file is left as it is)");
+                } else if (data_len >= 8 && be(payload, 8) == kRunResultSchema2Hash) {
+                    throw std::runtime_error(name +
+                                             ": a schema 2 results log (written by an older dock-sweep, before the "
+                                             "run result recorded its attempts and thruster effort); this build reads "
+                                             "schema 3: use another --out directory (the file is left as it is)");
                 } else {
                     dock::run_result_t r;
                     int used = -1;

@@ -27,10 +27,11 @@ constexpr std::int32_t kMaxChannelBytes = 256;    ///< a longer channel length i
 constexpr std::int32_t kMaxDataBytes = 1 << 20;  ///< a longer payload is a damaged header (an event is about 393 bytes)
 }  // namespace results_log
 
-/// The checks every result read back must pass by itself: schema_version 2; level 1..3; method id
+/// The checks every result read back must pass by itself: schema_version 3; level 1..3; method id
 /// 1..7 with its libdock name; outcome code 0..5 with its name; crossing flags 0 or 1, docked =>
 /// both crossed, throat crossed => mouth crossed, a section not crossed has all its fields 0;
-/// every double finite; trial >= 0, current index >= -1, contact steps >= 0; currents within
+/// every double finite; trial >= 0, current index >= -1, contact steps >= 0, thruster effort >= 0,
+/// attempts 1..9; currents within
 /// +-5 m/s, start within 5 km, u_dock in (0, 1.5] m/s, time limit in (0, 36000] s, sim time >= 0,
 /// mass > 0, wall time >= 0; station estimate empty, truth, fixes or filtered. Returns "" when it passes,
 /// else the first failed rule ("outcome code 7 is not 0..5").
@@ -38,7 +39,8 @@ std::string check_result_fields(const dock::run_result_t& r);
 
 /// The checks against a sweep's request: the identity is a run of the work list (*position set),
 /// its current is the grid's (within 1e-9 m/s), its start is the request's (Level 1: within the
-/// 0.5 m / 1 deg start perturbation), its law_settings the request's for its method. Returns ""
+/// 0.5 m / 1 deg start perturbation), its law_settings the request's for its method, its attempts
+/// 1 without the supervisor and at most its max_attempts with it. Returns ""
 /// when it passes, else the reason.
 std::string check_result_against(const dock::run_result_t& r, const WorkList& work, std::size_t* position);
 
@@ -72,7 +74,7 @@ using ResultVisitor = std::function<void(const dock::run_result_t&, std::size_t,
 /// decodes to exactly its length as dock.run_result_t and it passes check_result_fields (and,
 /// with a work list, check_result_against). After an invalid event, reading goes on at the next
 /// sync word, so the valid events behind a damaged one are found. Throws std::runtime_error for a
-/// schema 1 event (the log is refused by name). `name` is used in messages.
+/// schema 1 or schema 2 event (the log is refused by name). `name` is used in messages.
 ResultsLogScan scan_results(const unsigned char* data, std::size_t size, const std::string& name, const WorkList* work,
                             const ResultVisitor& visit);
 

@@ -179,7 +179,13 @@ SweepRequest parse_manifest(const std::string& text) {
     if (version.get<long long>() != kManifestVersion) {
         fail("manifest_version " + version.dump() + " (this program reads " + std::to_string(kManifestVersion) + ")");
     }
-    if (integer(member(doc, "result_schema_version"), "result_schema_version", 0, 1000) != kResultSchemaVersion) {
+    const int schema = integer(member(doc, "result_schema_version"), "result_schema_version", 0, 1000);
+    if (schema == 2) {
+        fail("result_schema_version 2 (written by an older dock-sweep, before the run result recorded its attempts "
+             "and thruster effort); this program writes " +
+             std::to_string(kResultSchemaVersion) + ": use another --out directory or --force-new");
+    }
+    if (schema != kResultSchemaVersion) {
         fail("result_schema_version " + member(doc, "result_schema_version").dump() + " (this program writes " +
              std::to_string(kResultSchemaVersion) + ")");
     }

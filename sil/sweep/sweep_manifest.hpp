@@ -9,14 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "sil/run/run.hpp"
 #include "sil/sweep/sweep_request.hpp"
 
 namespace sil {
 
-constexpr int kManifestVersion = 2;                 ///< this layout
-constexpr int kResultSchemaVersion = 2;             ///< run_result_t schema of the results log
-constexpr std::size_t kMaxManifestBytes = 1 << 20;  ///< a longer manifest.json is refused unread
-constexpr int kMaxManifestDepth = 16;               ///< deepest nesting of arrays / objects accepted (ours: 2)
+constexpr int kManifestVersion = 2;                            ///< this layout
+constexpr int kResultSchemaVersion = kRunResultSchemaVersion;  ///< run_result_t schema of the results log
+constexpr std::size_t kMaxManifestBytes = 1 << 20;             ///< a longer manifest.json is refused unread
+constexpr int kMaxManifestDepth = 16;  ///< deepest nesting of arrays / objects accepted (ours: 2)
 
 /// manifest.json text of a request (deterministic: no clock, so equal requests give equal text).
 std::string manifest_json(const SweepRequest& request);

@@ -40,6 +40,8 @@ class VehicleSide {
 
     const dock::nav_estimate_t& estimate() const { return est_; }
     const dock::guidance_ref_t& reference() const { return ref_; }
+    /// Approaches begun so far (GuidanceAdapter::attempts).
+    int attempts() const { return guidance_.attempts(); }
 
   private:
     void on_truth(const lcm::ReceiveBuffer*, const std::string&, const dock::plant_truth_t* m);

@@ -246,6 +246,10 @@ class Suite:
         self.case("schema1-log", "foreign", log=open(schema1, "rb").read())
         self.case("schema1-event-in-the-middle", "foreign",
                   log=ref[:ev[10][0]] + open(schema1, "rb").read() + ref[ev[10][0]:])
+        schema2 = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "results-schema2.events")
+        self.case("schema2-log", "foreign", log=open(schema2, "rb").read())
+        self.case("schema2-event-in-the-middle", "foreign",
+                  log=ref[:ev[10][0]] + open(schema2, "rb").read() + ref[ev[10][0]:])
         # symlinks
         run_log_path = self.run_log_path
         self.case("results-link-to-run-log", "link", log=None,
@@ -280,10 +284,12 @@ class Suite:
             "inf-sim-time": dict(sim_time_s=float("inf")), "docked-throat-not-crossed": dict(throat_crossed=0, throat_time_s=0.0, throat_speed_mps=0.0),
             "throat-without-mouth": dict(outcome=1, outcome_name="missed", mouth_crossed=0),
             "flag-2": dict(mouth_crossed=2), "level-4": dict(level=4), "method-9": dict(method_id=9),
-            "method-name": dict(method="PGCC"), "outcome-name": dict(outcome_name="stuck"), "schema-3": dict(schema_version=3),
+            "method-name": dict(method="PGCC"), "outcome-name": dict(outcome_name="stuck"), "schema-4": dict(schema_version=4),
             "start-moved": dict(start_x_m=-45.0), "trial-beyond": dict(trial=2), "current-off-grid": dict(current_x_mps=0.3),
             "law-settings": dict(law_settings="pgcc.lookahead_m=3"), "station-estimate": dict(station_estimate="gps"),
             "negative-wall-time": dict(wall_time_s=-1.0), "mass-zero": dict(vehicle_mass_kg=0.0),
+            "attempts-0": dict(attempts=0), "attempts-2-without-supervisor": dict(attempts=2),
+            "negative-effort": dict(thruster_effort_ns=-1.0),
         }
         d_off, d_n = ev[docked]
         for fname, kw in fields.items():
@@ -303,7 +309,8 @@ class Suite:
             "levels-4": mf(levels=[1, 4]), "methods-disagree": mf(methods=["pgcc", "fuzzy"]),
             "currents-not-numbers": mf(currents_u_mps=["a", "b"]), "start-not-object": mf(start=[-40, 0, 0]),
             "law-settings-numbers": mf(law_settings=[1, 2]), "station-estimate": mf(station_estimate="gps"),
-            "run-count": mf(run_count=47), "schema-1": mf(result_schema_version=1), "top-level-array": b"[1, 2, 3]",
+            "run-count": mf(run_count=47), "schema-1": mf(result_schema_version=1), "schema-2": mf(result_schema_version=2),
+            "top-level-array": b"[1, 2, 3]",
             "not-json": b"{ this is not json", "empty": b"", "deep-nesting": b"[" * 30000,
             "deep-object-nesting": b'{"a":' * 5000, "huge-number": mf(trials=10 ** 400),
             "nul-bytes": b"\x00" * 64, "not-utf8": b'{"format": "\xff\xfe"}',

@@ -22,7 +22,8 @@ OUTCOMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5
 def result_msg(**kw):
     """A run_result_t with plausible defaults, overridden by keyword arguments."""
     m = dock.run_result_t()
-    m.schema_version = 2
+    m.schema_version = 3
+    m.attempts = 1
     m.method_id = kw.pop("method_id", 1)
     m.method = METHODS.get(m.method_id, "unknown")
     m.level = 1
@@ -119,7 +120,7 @@ def small_sweep(tmp_path):
 
 def sweep_manifest(levels, method_ids, currents, trials, start_x_m=-300.0):
     """The manifest dock-sweep writes (version 2, sil/sweep/sweep_manifest.cpp) for a request."""
-    return {"format": "libdock-sweep-manifest", "manifest_version": 2, "result_schema_version": 2,
+    return {"format": "libdock-sweep-manifest", "manifest_version": 2, "result_schema_version": 3,
             "levels": levels, "methods": [METHODS[m] for m in method_ids], "method_ids": method_ids,
             "currents_u_mps": currents, "currents_v_mps": currents, "trials": trials,
             "start": {"x_m": start_x_m, "y_m": 0.0, "heading_rad": 0.0, "heading_deg": 0.0},

@@ -208,14 +208,17 @@ def test_scoring_benchmark_runs_on_a_small_study(tmp_path):
     assert (tmp_path / "b" / "results.lcmlog").is_file()
 
 
-def test_schema1_results_are_refused_by_name(tmp_path):
-    # A real schema 1 event (tests/data/README.md): refused with a message naming the schema,
-    # not reported as damage.
+@pytest.mark.parametrize("schema", [1, 2])
+def test_old_schema_results_are_refused_by_name(tmp_path, schema):
+    # Real schema 1 and schema 2 events (tests/data/README.md): refused with a message naming the
+    # schema, not reported as damage; by the results reader and by the run-log reader.
     here = os.path.dirname(os.path.abspath(__file__))
-    p = os.path.join(here, "..", "data", "results-schema1.events")
-    with pytest.raises(LogError, match="schema 1 RUN_RESULT") as ei:
+    p = os.path.join(here, "..", "data", f"results-schema{schema}.events")
+    with pytest.raises(LogError, match=f"schema {schema} RUN_RESULT.*these tools read schema 3") as ei:
         logio.read_results(p)
     assert ei.value.offset == 0
+    with pytest.raises(LogError, match=f"event 0 is a schema {schema} RUN_RESULT"):
+        logio.read_run_log(p)
 
 
 # --- the reader contract on the shared fixtures (tests/data/contract, also read by test_sweep.cpp)

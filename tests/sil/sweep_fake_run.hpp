@@ -39,7 +39,9 @@ inline dock::run_result_t fake_run(const sil::RunSpec& s) {
     const auto t0 = std::chrono::steady_clock::now();
     if (s.level < 1 || s.level > 3) throw std::invalid_argument("fake_run: bad level");
     dock::run_result_t r{};
-    r.schema_version = 2;
+    r.schema_version = static_cast<int16_t>(sil::kRunResultSchemaVersion);
+    r.attempts = 1;
+    r.thruster_effort_ns = 40.0 * std::fabs(s.start_x_m);
     r.method = sil::method_name(s.method_id);
     r.method_id = static_cast<int8_t>(s.method_id);
     r.level = static_cast<int8_t>(s.level);

@@ -100,7 +100,7 @@ grep -q "2 threads" "$work/ref.err" || fail "the sweep did not run 2 threads"
 import json, sys
 m = json.load(open(sys.argv[1]))
 assert m["format"] == "libdock-sweep-manifest" and m["manifest_version"] == 2, m
-assert m["result_schema_version"] == 2 and m["law_settings"] == [] and m["station_estimate"] == "fixes", m
+assert m["result_schema_version"] == 3 and m["law_settings"] == [] and m["station_estimate"] == "fixes", m
 assert m["levels"] == [1] and m["methods"] == ["pure-pursuit", "pgcc"] and m["method_ids"] == [1, 2], m
 assert m["currents_u_mps"] == [-0.1, 0.1] and m["currents_v_mps"] == [-0.1, 0.1], m
 assert m["trials"] == 1 and m["run_count"] == 8 and m["start"]["x_m"] == -40, m

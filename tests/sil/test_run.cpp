@@ -20,6 +20,7 @@
 
 #include <dock/plant_truth_t.hpp>
 #include <dock/run_result_t.hpp>
+#include <dock/thrusters_t.hpp>
 #include <dock/usbl_fix_t.hpp>
 
 #include "sil/plant/plant.hpp"
@@ -97,7 +98,8 @@ START_TEST(test_straight_docks) {
     // which is within 2 deg of 0: x_B = -0.70 - 0.8 cos(psi) in [-1.5, -1.4995], |y_B - y_nose|
     // <= 0.8 sin(2 deg) = 0.028 m. Without current the course over ground is the heading within
     // the small sway of the straight run, so the crab angle is small; the speed is the same.
-    ck_assert_int_eq(r.schema_version, 2);
+    ck_assert_int_eq(r.schema_version, 3);
+    ck_assert_int_eq(r.attempts, 1);  // no supervisor: one approach
     ck_assert_str_eq(r.station_estimate.c_str(), "truth");
     ck_assert_str_eq(r.law_settings.c_str(), "");
     ck_assert_double_eq_tol(r.mouth_cg_x_m, -1.5, 5e-4);
@@ -146,7 +148,12 @@ START_TEST(test_crossings_and_impulse) {
     // (PLANT_TRUTH at 10 Hz; a later touch of the tube's end stop would not matter here).
     int contacts_before = 0;
     int truth_events = 0;
+    double effort_10hz = 0.0;  // the surge thrusters' |T| summed over the log's 10 Hz THRUSTERS samples x 0.1 s
     for (const Event& e : read_log(path)) {
+        if (e.channel == "THRUSTERS" && e.timestamp < static_cast<int64_t>(std::llround(r.sim_time_s * 1e6))) {
+            const dock::thrusters_t t = decode<dock::thrusters_t>(e);
+            effort_10hz += (std::fabs(t.thrust_n[0]) + std::fabs(t.thrust_n[1])) * 0.1;
+        }
         if (e.channel == "PLANT_TRUTH") {
             const dock::plant_truth_t t = decode<dock::plant_truth_t>(e);
             ++truth_events;
@@ -168,6 +175,11 @@ START_TEST(test_crossings_and_impulse) {
     ck_assert_double_gt(expect, 10.0);
     ck_assert_double_eq_tol(r.thruster_impulse_ns, expect, 0.03 * expect);
     ck_assert_double_eq_tol(r.vehicle_mass_kg, vp.mass_kg, 1e-12);
+    // schema 3: the effort over the run (trapezoid per plant step) against the 10 Hz samples of the
+    // log (rectangle rule; the thrust varies slowly once the rotors are up), and above the impulse
+    ck_assert_double_gt(effort_10hz, 1000.0);
+    ck_assert_double_eq_tol(r.thruster_effort_ns, effort_10hz, 0.02 * effort_10hz);
+    ck_assert_double_gt(r.thruster_effort_ns, r.thruster_impulse_ns);
 }
 END_TEST
 

@@ -461,7 +461,7 @@ START_TEST(test_manifest_roundtrip) {
     ck_assert(back.start_heading_rad == 0.5);
     ck_assert(json.find("\"run_count\": 72") != std::string::npos);
     ck_assert(json.find("\"manifest_version\": 2,") != std::string::npos);
-    ck_assert(json.find("\"result_schema_version\": 2,") != std::string::npos);
+    ck_assert(json.find("\"result_schema_version\": 3,") != std::string::npos);
     ck_assert(json.find("\"station_estimate\": \"fixes\"") != std::string::npos);
     ck_assert(json.find("\"law_settings\": []") != std::string::npos);
     ck_assert(json.find("\"pgcc\",\n    \"touchdown\"") != std::string::npos);
@@ -516,7 +516,8 @@ START_TEST(test_manifest_roundtrip) {
                  {"\"station_estimate\": \"fixes\"", "\"station_estimate\": \"gps\""},
                  {"\"law_settings\": []", "\"law_settings\": [7]"},
                  {"\"law_settings\": []", "\"law_settings\": {}"},
-                 {"\"result_schema_version\": 2", "\"result_schema_version\": 1"},
+                 {"\"result_schema_version\": 3", "\"result_schema_version\": 1"},
+                 {"\"result_schema_version\": 3", "\"result_schema_version\": 2"},
                  {"\"x_m\": -40.0", "\"x_m\": -1e400"},
                  {"\"x_m\": -40.0", "\"x_m\": 0.0"}};
     for (const auto& e : edits) {
@@ -994,7 +995,13 @@ START_TEST(test_out_of_range_fields) {
         {"level 4", docked, [](dock::run_result_t& x) { x.level = 4; }, "level 4 is not 1, 2 or 3"},
         {"method id 9", docked, [](dock::run_result_t& x) { x.method_id = 9; }, "method id 9 is not 1..7"},
         {"method name", docked, [](dock::run_result_t& x) { x.method = "pgcc2"; }, "method name 'pgcc2'"},
-        {"schema 3", docked, [](dock::run_result_t& x) { x.schema_version = 3; }, "schema_version 3 is not 2"},
+        {"schema 4", docked, [](dock::run_result_t& x) { x.schema_version = 4; }, "schema_version 4 is not 3"},
+        {"attempts 0", docked, [](dock::run_result_t& x) { x.attempts = 0; }, "attempts 0 is not 1..9"},
+        {"attempts 10", docked, [](dock::run_result_t& x) { x.attempts = 10; }, "attempts 10 is not 1..9"},
+        {"attempts without a supervisor", docked, [](dock::run_result_t& x) { x.attempts = 2; },
+         "made 2 attempts, the manifest allows 1"},
+        {"negative effort", docked, [](dock::run_result_t& x) { x.thruster_effort_ns = -1.0; },
+         "negative thruster effort"},
         {"start moved", docked, [](dock::run_result_t& x) { x.start_x_m = -41.0; }, "not at the manifest's start"},
         {"trial beyond the request", docked, [](dock::run_result_t& x) { x.trial = 3; }, "is not part of this sweep"},
         {"current off the grid", docked, [](dock::run_result_t& x) { x.current_y_mps += 0.01; }, "not the grid's"},
@@ -1134,22 +1141,28 @@ START_TEST(test_foreign_run_in_log) {
 END_TEST
 
 START_TEST(test_schema1_log_refused) {
-    // a results log in the schema 1 layout (tests/data/README.md) is refused by name and left as it is
-    TmpDir tmp;
-    const std::string dir = tmp.sub("s");
-    SweepRequest r = small_request();
-    sil::run_sweep(r, quiet_options(dir), fake_run);
-    const std::string old_log = read_file(std::string(LIBDOCK_TEST_DATA_DIR) + "/results-schema1.events");
-    ck_assert_int_gt(old_log.size(), 28);
-    write_file(dir + "/results.lcmlog", old_log);
-    std::string msg;
-    try {
+    // results logs in the schema 1 and 2 layouts (tests/data/README.md) are refused by name and left
+    // as they are
+    for (const char* schema : {"1", "2"}) {
+        TmpDir tmp;
+        const std::string dir = tmp.sub("s");
+        SweepRequest r = small_request();
         sil::run_sweep(r, quiet_options(dir), fake_run);
-    } catch (const std::runtime_error& e) {
-        msg = e.what();
+        const std::string old_log =
+            read_file(std::string(LIBDOCK_TEST_DATA_DIR) + "/results-schema" + schema + ".events");
+        ck_assert_int_gt(old_log.size(), 28);
+        write_file(dir + "/results.lcmlog", old_log);
+        std::string msg;
+        try {
+            sil::run_sweep(r, quiet_options(dir), fake_run);
+        } catch (const std::runtime_error& e) {
+            msg = e.what();
+        }
+        ck_assert_msg(msg.find(std::string("schema ") + schema + " results log") != std::string::npos, "message: %s",
+                      msg.c_str());
+        ck_assert_msg(msg.find("this build reads schema 3") != std::string::npos, "message: %s", msg.c_str());
+        ck_assert(read_file(dir + "/results.lcmlog") == old_log);
     }
-    ck_assert_msg(msg.find("schema 1 results log") != std::string::npos, "message: %s", msg.c_str());
-    ck_assert(read_file(dir + "/results.lcmlog") == old_log);
 }
 END_TEST
 

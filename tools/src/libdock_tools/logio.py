@@ -19,7 +19,8 @@ A results log is read by `read_results` under the reader contract that dock-swee
 - after an invalid event, reading goes on at the next sync word, so the valid events behind a
   damaged one are used; each damaged range is reported as a `LogWarning` naming the file, the byte
   offset and the reason;
-- a log whose first event is not valid is refused (`LogError`), and so is a schema 1 event;
+- a log whose first event is not valid is refused (`LogError`), and so is a schema 1 or schema 2
+  event;
 - an empty file, or one whose only event is torn, has nothing to read (`EmptyLogError`, a
   LogError); a missing file is a `LogError`.
 A run's log (`read_run_log`) is checked for framing by `scan_frames` and read with lcm.EventLog:
@@ -51,9 +52,28 @@ MAX_DATA_LENGTH = 1 << 28    # 256 MiB: anything larger is a damaged length fiel
 MAX_RESULT_DATA_LENGTH = 1 << 20  # 1 MiB: a RUN_RESULT event is about 393 bytes
 RESULTS_CHANNEL = "RUN_RESULT"
 
-# LCM fingerprint of the schema 1 layout of dock.run_result_t (before schema 2 recorded the
-# vehicle's {B} pose at each section): such events are refused by name, not reported as damage.
+# The layout version of dock.run_result_t these tools read (lcmtypes/run_result_t.lcm;
+# sil::kRunResultSchemaVersion).
+RESULT_SCHEMA_VERSION = 3
+# LCM fingerprints of the older layouts of dock.run_result_t: schema 1 (before schema 2 recorded
+# the vehicle's {B} pose at each section) and schema 2 (before schema 3 recorded the attempts and
+# the thruster effort). Such events are refused by name, not reported as damage.
 RUN_RESULT_SCHEMA1_FINGERPRINT = bytes.fromhex("c697ed15ddaaae2d")
+RUN_RESULT_SCHEMA2_FINGERPRINT = bytes.fromhex("e2918e204d352c46")
+_OLD_SCHEMAS = {
+    RUN_RESULT_SCHEMA1_FINGERPRINT: "a schema 1 RUN_RESULT (written by an older libdock, before the entrance recorded "
+                                    "the vehicle's {B} pose)",
+    RUN_RESULT_SCHEMA2_FINGERPRINT: "a schema 2 RUN_RESULT (written by an older libdock, before the run result "
+                                    "recorded its attempts and thruster effort)",
+}
+MAX_ATTEMPTS = 9  # DOCK_GO_AROUND_MAX_ATTEMPTS (libdock/go_around.h)
+
+
+def old_schema_text(payload):
+    """The refusal text of a payload in an older run_result_t layout, or None."""
+    what = _OLD_SCHEMAS.get(bytes(payload[:8]))
+    return None if what is None else (f"{what}; these tools read schema {RESULT_SCHEMA_VERSION}: re-run the sweep "
+                                      f"or the run with this version")
 
 # Channel -> generated message type (docs/design.md, lcmtypes/*.lcm).
 CHANNEL_TYPES = {
@@ -216,11 +236,8 @@ def read_events(path, channels=None, index: FrameIndex | None = None):
             dec = decoders.get(ch)
             if dec is None:
                 continue
-            if ch == "RUN_RESULT" and ev.data[:8] == RUN_RESULT_SCHEMA1_FINGERPRINT:
-                raise LogError(path, int(index.offsets[i]),
-                               f"event {i} is a schema 1 RUN_RESULT (written by an older libdock, before the "
-                               f"entrance recorded the vehicle's {{B}} pose); these tools read schema 2: "
-                               f"re-run the sweep or the run with this version")
+            if ch == "RUN_RESULT" and old_schema_text(ev.data) is not None:
+                raise LogError(path, int(index.offsets[i]), f"event {i} is {old_schema_text(ev.data)}")
             try:
                 out[ch].append(dec(ev.data))
             except Exception as exc:  # generated decoders raise ValueError / struct.error
@@ -280,8 +297,8 @@ LEVEL1_HEADING_RAD = math.pi / 180.0  # and heading [rad]
 def check_result_fields(r) -> str:
     """The checks every result read back must pass by itself (sil::check_result_fields): '' when it
     passes, else the first failed rule."""
-    if r.schema_version != 2:
-        return f"schema_version {r.schema_version} is not 2"
+    if r.schema_version != RESULT_SCHEMA_VERSION:
+        return f"schema_version {r.schema_version} is not {RESULT_SCHEMA_VERSION}"
     if not 1 <= r.level <= 3:
         return f"level {r.level} is not 1, 2 or 3"
     name = _METHOD_NAMES.get(r.method_id)
@@ -312,6 +329,10 @@ def check_result_fields(r) -> str:
         return f"current index {r.current_index} is below -1"
     if r.contact_steps < 0:
         return f"contact steps {r.contact_steps} is negative"
+    if r.thruster_effort_ns < 0.0:
+        return "negative thruster effort"
+    if not 1 <= r.attempts <= MAX_ATTEMPTS:
+        return f"attempts {r.attempts} is not 1..{MAX_ATTEMPTS}"
     if abs(r.current_x_mps) > 5.0 or abs(r.current_y_mps) > 5.0:
         return "current beyond +-5 m/s"
     if abs(r.start_x_m) > MAX_START_M or abs(r.start_y_m) > MAX_START_M:
@@ -337,6 +358,20 @@ def _wrap_pi(a):
     return math.atan2(math.sin(a), math.cos(a))
 
 
+GO_AROUND_DEFAULT_MAX_ATTEMPTS = 3  # go_around.c's row (docs/parameters.md)
+
+
+def supervisor_max_attempts(manifest) -> int:
+    """Most approaches a run of the manifest may make: 1 without the go-around supervisor, else its
+    max_attempts (its setting, or the default)."""
+    if "supervisor" not in manifest:
+        return 1
+    for s in manifest.get("supervisor_settings", []):
+        if s.startswith("go-around.max_attempts="):
+            return int(float(s.split("=", 1)[1]))
+    return GO_AROUND_DEFAULT_MAX_ATTEMPTS
+
+
 def check_result_against(r, manifest) -> str:
     """The checks against a sweep's manifest (a dict from sweep.load_manifest, version 2):
     sil::check_result_against. '' when it passes, else the reason."""
@@ -357,6 +392,9 @@ def check_result_against(r, manifest) -> str:
     estimate = "truth" if r.level == 1 else manifest["station_estimate"]
     if r.station_estimate != estimate:
         return f"run {key} has station estimate '{r.station_estimate}', the manifest '{estimate}'"
+    most = supervisor_max_attempts(manifest)
+    if r.attempts > most:
+        return f"run {key} made {r.attempts} attempts, the manifest allows {most}"
     prefix = _METHOD_NAMES[r.method_id] + "."
     settings = ";".join(s for s in manifest["law_settings"] if s.startswith(prefix))
     if r.law_settings != settings:
@@ -386,7 +424,7 @@ class ResultsScan:
 
 def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
     """The reader contract on the bytes of a results log (see the module comment). Raises LogError
-    for a schema 1 event."""
+    for a schema 1 or schema 2 event."""
     size = len(data)
     scan = ResultsScan([], [], [], [], size)
     unpack = _HEADER.unpack_from
@@ -417,10 +455,8 @@ def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
                     problem = f"event on channel '{channel.decode('latin-1')}', not {RESULTS_CHANNEL}"
                 else:
                     payload = data[pos + HEADER_SIZE + chlen:pos + total]
-                    if payload[:8] == RUN_RESULT_SCHEMA1_FINGERPRINT:
-                        raise LogError(path, pos, "a schema 1 RUN_RESULT (written by an older libdock, before the "
-                                                  "entrance recorded the vehicle's {B} pose); these tools read "
-                                                  "schema 2: re-run the sweep or the run with this version")
+                    if old_schema_text(payload) is not None:
+                        raise LogError(path, pos, old_schema_text(payload))
                     try:
                         r = decode(payload)
                         exact = _RR_EMPTY_LEN + sum(len(getattr(r, f).encode("utf-8")) for f in _RR_STRINGS) == dlen
@@ -454,7 +490,7 @@ def read_results(path, manifest=None) -> tuple[np.ndarray, FrameIndex]:
     """Reads a results log under the reader contract into a structured array with RESULT_DTYPE
     fields (valid events only, file order). manifest: the sweep's manifest (sweep.load_manifest)
     to check each run against, or None. Raises LogError for a file that cannot be used (missing,
-    empty, first event not valid, schema 1); warns (LogWarning) for each damaged range left out."""
+    empty, first event not valid, schema 1 or 2); warns (LogWarning) for each damaged range left out."""
     path = os.fspath(path)
     data = _read_bytes(path)
     if not data:

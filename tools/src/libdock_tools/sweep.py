@@ -15,7 +15,7 @@ import numpy as np
 
 from . import analysis
 from .constants import METHOD_IDS, OUTCOME_CODES, OUTCOME_NAMES
-from .logio import LogError, LogWarning, read_results
+from .logio import RESULT_SCHEMA_VERSION, LogError, LogWarning, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
 
@@ -49,7 +49,6 @@ def _find_results(path):
 
 MANIFEST_FORMAT = "libdock-sweep-manifest"
 MANIFEST_VERSION = 2                 # the layout dock-sweep writes (docs/sweep.md, "Files")
-RESULT_SCHEMA_VERSION = 2
 MAX_MANIFEST_BYTES = 1 << 20         # as dock-sweep: a longer manifest.json is refused unread
 MAX_MANIFEST_DEPTH = 16              # deepest nesting read (dock-sweep's manifest has 2)
 
@@ -100,6 +99,9 @@ def check_manifest(m, mpath):
             "were recorded); these tools read version 2: re-run the sweep with this version")
     if not _is_int(version) or version != MANIFEST_VERSION:
         bad(f"manifest_version {version!r} (these tools read {MANIFEST_VERSION})")
+    if m.get("result_schema_version") == 2 and _is_int(m.get("result_schema_version")):
+        bad("result_schema_version 2 (written by an older dock-sweep, before the run result recorded its attempts "
+            f"and thruster effort); these tools read {RESULT_SCHEMA_VERSION}: re-run the sweep with this version")
     if m.get("result_schema_version") != RESULT_SCHEMA_VERSION or not _is_int(m.get("result_schema_version")):
         bad(f"result_schema_version {m.get('result_schema_version')!r} (these tools read {RESULT_SCHEMA_VERSION})")
 

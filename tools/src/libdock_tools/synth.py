@@ -13,6 +13,7 @@ import lcm
 import numpy as np
 
 from ._lcm.dock import run_result_t
+from .logio import RESULT_SCHEMA_VERSION
 from .constants import (CURRENT_VALUES_MPS, LEVELS, METHOD_NAMES, MOUTH_RADIUS_M, MOUTH_X_M,
                         OUTCOME_NAMES, THROAT_X_M, TRIALS_PER_CURRENT)
 
@@ -60,7 +61,8 @@ def write_results_log(path, cols):
     names = list(cols)
     lists = [np.asarray(cols[k]).tolist() for k in names]
     msg = run_result_t()
-    msg.schema_version = 2
+    msg.schema_version = RESULT_SCHEMA_VERSION
+    msg.attempts = 1
     msg.start_x_m = -300.0
     msg.time_limit_s = 900.0
     for i in range(n):
@@ -84,7 +86,8 @@ def write_sweep_dir(out_dir, seed=12345, **kw):
     levels = [int(x) for x in kw.get("levels", LEVELS)]
     trials = int(kw.get("trials", TRIALS_PER_CURRENT))
     manifest = {  # dock-sweep's manifest, version 2 (docs/sweep.md), marked synthetic
-        "format": "libdock-sweep-manifest", "manifest_version": 2, "result_schema_version": 2, "synthetic": True,
+        "format": "libdock-sweep-manifest", "manifest_version": 2, "result_schema_version": RESULT_SCHEMA_VERSION,
+        "synthetic": True,
         "levels": levels, "methods": [METHOD_NAMES[m] for m in methods], "method_ids": methods,
         "currents_u_mps": cur, "currents_v_mps": cur, "trials": trials,
         "start": {"x_m": -300.0, "y_m": 0.0, "heading_rad": 0.0, "heading_deg": 0.0},
