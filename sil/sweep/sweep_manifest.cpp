@@ -114,6 +114,8 @@ int json_nesting_depth(const std::string& t) {
     return deepest;
 }
 
+const char* software_version() { return SIL_SWEEP_VERSION; }
+
 std::string manifest_json(const SweepRequest& r) {
     std::vector<std::string> names;
     for (int m : r.method_ids)
@@ -138,6 +140,7 @@ std::string manifest_json(const SweepRequest& r) {
     j["law_settings"] = settings_list(r);
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
+    if (r.guidance == "pil") j["pil_firmware_sha256"] = r.pil_firmware_sha256;  // host manifests: no key
     if (!r.supervisor.empty()) {  // only then: a sweep without it keeps the layout of before
         j["supervisor"] = r.supervisor;
         std::vector<std::string> sup;
@@ -222,6 +225,13 @@ SweepRequest parse_manifest(const std::string& text) {
     r.station_estimate = string_of(doc, "station_estimate");
     // "guidance" came after the first version-2 manifests: absent means the host library
     r.guidance = doc.contains("guidance") ? string_of(doc, "guidance") : std::string("host");
+    // the firmware's identity (a PIL manifest before it: none recorded, so no request matches it)
+    if (doc.contains("pil_firmware_sha256")) {
+        r.pil_firmware_sha256 = string_of(doc, "pil_firmware_sha256");
+        const bool hex = r.pil_firmware_sha256.size() == 64 &&
+                         r.pil_firmware_sha256.find_first_not_of("0123456789abcdef") == std::string::npos;
+        if (!hex || r.guidance != "pil") fail("\"pil_firmware_sha256\" is not 64 hex digits of a \"pil\" sweep");
+    }
     // "supervisor" (and its settings) only in a sweep that asked for one (docs/go-around.md)
     if (doc.contains("supervisor")) {
         r.supervisor = string_of(doc, "supervisor");
@@ -236,7 +246,8 @@ SweepRequest parse_manifest(const std::string& text) {
         } catch (const std::invalid_argument& e) {
             fail(std::string("\"supervisor_settings\": ") + e.what());
         }
-    } else if (doc.contains("supervisor_settings")) {
+    }
+    if (!doc.contains("supervisor") && doc.contains("supervisor_settings")) {
         fail("\"supervisor_settings\" without \"supervisor\"");
     }
     try {
@@ -310,6 +321,11 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
                                          : " (" + supervisor_settings_text(r.supervisor_settings) + ")");
     };
     if (sup(a) != sup(b)) d.push_back("supervisor: manifest " + sup(a) + ", request " + sup(b));
+    if (a.guidance == b.guidance && a.pil_firmware_sha256 != b.pil_firmware_sha256) {
+        const auto id = [](const std::string& h) { return h.empty() ? std::string("(none recorded)") : h; };
+        d.push_back("PIL firmware (SHA-256): manifest " + id(a.pil_firmware_sha256) + ", request " +
+                    id(b.pil_firmware_sha256));
+    }
     return d;
 }
 

@@ -16,8 +16,11 @@ namespace sil {
 
 constexpr int kManifestVersion = 2;                            ///< this layout
 constexpr int kResultSchemaVersion = kRunResultSchemaVersion;  ///< run_result_t schema of the results log
-constexpr std::size_t kMaxManifestBytes = 1 << 20;             ///< a longer manifest.json is refused unread
-constexpr int kMaxManifestDepth = 16;  ///< deepest nesting of arrays / objects accepted (ours: 2)
+
+/// The software's version (the project's, from CMake), as the manifest's "software_version".
+const char* software_version();
+constexpr std::size_t kMaxManifestBytes = 1 << 20;  ///< a longer manifest.json is refused unread
+constexpr int kMaxManifestDepth = 16;               ///< deepest nesting of arrays / objects accepted (ours: 2)
 
 /// manifest.json text of a request (deterministic: no clock, so equal requests give equal text).
 std::string manifest_json(const SweepRequest& request);

@@ -163,7 +163,7 @@ void GuidanceAdapter::reset() {
         try {
             (void)impl_->pil->reset();
         } catch (const PilError& e) {
-            throw GuidanceFault(e.what());
+            throw GuidanceFault(e.what(), pil_failure_is_link(e.failure()));
         }
     }
 }
@@ -178,7 +178,7 @@ dock::guidance_ref_t GuidanceAdapter::step(const dock::nav_estimate_t& nav) {
             out = dock_output_t{r.heading_ref_rad, r.surge_ref_mps, r.mode, r.flags};
             st = static_cast<dock_status_t>(r.status);
         } catch (const PilError& e) {
-            throw GuidanceFault(e.what());
+            throw GuidanceFault(e.what(), pil_failure_is_link(e.failure()));
         }
     } else if (impl_->config.go_around) {
         st = dock_go_around_step(&impl_->ga_state, &impl_->ga_params, &impl_->state, &impl_->params, &in, &out);

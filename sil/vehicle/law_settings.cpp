@@ -74,12 +74,18 @@ std::string value_text(const dock_param_desc_t& row, float v) {
     return format_float(v);
 }
 
+// What the messages echo of the input: at most kShownBytes of each part, bytes outside printable
+// ASCII as \xNN (a 100 kB name was echoed whole, control bytes included).
+constexpr std::size_t kShownBytes = 64;
+std::string shown(const std::string& s) { return quoted_for_message(s, kShownBytes); }
+
 // Splits "OWNER.PARAM=VALUE"; throws for another shape.
 void split_setting(const std::string& text, std::string* owner, std::string* param, std::string* value) {
     const std::size_t dot = text.find('.');
     const std::size_t eq = text.find('=');
     if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
-        throw std::invalid_argument("'" + text + "' is not METHOD.PARAM=VALUE (e.g. pure-pursuit.lookahead_m=5)");
+        throw std::invalid_argument("'" + shown(text) +
+                                    "' is not METHOD.PARAM=VALUE (e.g. pure-pursuit.lookahead_m=5)");
     }
     *owner = trim(text.substr(0, dot));
     *param = trim(text.substr(dot + 1, eq - dot - 1));
@@ -95,7 +101,7 @@ std::uint32_t find_row(const Table& t, const std::string& owner, const std::stri
         std::string names;
         for (std::uint32_t i = 1; i < t.count; ++i)
             names += (i > 1 ? " " : "") + text_or(t.rows[i].name, "?");
-        throw std::invalid_argument(std::string(law ? "method " : "") + owner + " has no parameter '" + param +
+        throw std::invalid_argument(std::string(law ? "method " : "") + owner + " has no parameter '" + shown(param) +
                                     "' (parameters: " + names + ")");
     }
     if (index == 0) {
@@ -122,11 +128,13 @@ float row_value_of(const dock_param_desc_t& row, const std::string& owner, const
             ok = true;
         }
     } else {
-        ok = parse_double(value, &v) && std::fabs(v) <= static_cast<double>(DOCK_PARAM_MAX_FINITE);
+        ok = parse_double(value, &v);  // a finite number: 1e308 and FLT_MAX are numbers, out of range below
     }
     const auto f = static_cast<float>(v);
-    if (!ok || !(f >= row.min_value && f <= row.max_value)) {
-        throw std::invalid_argument(owner + "." + param + "=" + value + ": " +
+    const bool in_range =
+        std::fabs(v) <= static_cast<double>(DOCK_PARAM_MAX_FINITE) && f >= row.min_value && f <= row.max_value;
+    if (!ok || !in_range) {
+        throw std::invalid_argument(owner + "." + param + "=" + shown(value) + ": " +
                                     (ok ? "outside the allowed range" : "not a valid value") + "; " + describe(row));
     }
     return f;
@@ -183,7 +191,14 @@ LawSetting parse_law_setting(const std::string& text) {
     std::string method, param, value;
     split_setting(text, &method, &param, &value);
     LawSetting s;
-    s.method_id = method_id(method);  // throws, listing the methods
+    try {
+        s.method_id = method_id(method);  // throws, listing the methods
+    } catch (const std::invalid_argument& e) {
+        std::string msg = e.what();  // the name it quotes, shown as the others
+        const std::size_t at = msg.find("'" + method + "'");
+        if (at != std::string::npos) msg.replace(at, method.size() + 2, "'" + shown(method) + "'");
+        throw std::invalid_argument(msg);
+    }
     const Table t = table_of(s.method_id);
     s.index = find_row(t, method, param, true, s.method_id);
     s.value = row_value_of(t.rows[s.index], method, param, value);

@@ -12,11 +12,6 @@ import os
 import sys
 import warnings
 
-import numpy as np
-
-from .logio import LogError, LogWarning
-from .sweep import SweepError
-
 EXIT_ERROR = 2
 
 
@@ -33,6 +28,8 @@ def _summary(args):
 
 
 def cmd_score(args):
+    import numpy as np
+
     from . import tables
     _, s = _summary(args)
     if args.json:
@@ -70,8 +67,8 @@ def _out(args, default_sub):
 
 def cmd_plots(args):
     from . import plots
-    _, s = _summary(args)
-    figs = plots.all_figures(s, _out(args, "plots"))
+    sw, s = _summary(args)
+    figs = plots.all_figures(s, _out(args, "plots"), sw.inputs)
     for p in figs.values():
         print(p)
     return 0
@@ -90,7 +87,7 @@ def _all_readings(sweep, summary):
 def cmd_tables(args):
     from . import tables
     sw, s = _summary(args)
-    for p in tables.write_tables(s, _out(args, "tables"), _all_readings(sw, s)):
+    for p in tables.write_tables(s, _out(args, "tables"), _all_readings(sw, s), sw.inputs):
         print(p)
     return 0
 
@@ -120,7 +117,7 @@ def cmd_inspect(args):
 
 def cmd_gmap(args):
     from . import plots
-    print(plots.gmap_figure(args.out))
+    print(plots.gmap_figure(args.out))  # the path written
     return 0
 
 
@@ -129,6 +126,23 @@ def cmd_bench(args):
     r = run_bench(work_dir=args.keep, repeats=args.repeats, keep=bool(args.keep))
     print(format_bench(r))
     return 0 if r["total_s"] < r["goal_s"] or not args.check else 1
+
+
+def cmd_export(args):
+    from .export import export
+    paths, notes = export(args.source, args.out, args.format)
+    _say_notes(notes)
+    for p in paths:
+        print(p)
+    return 0
+
+
+def cmd_bench_export(args):
+    from .bench import format_frame_bench, run_frame_bench
+    r = run_frame_bench(sweep_dir=args.sweep, work_dir=args.keep, repeats=args.repeats, keep=bool(args.keep),
+                        trials=args.trials)
+    print(format_frame_bench(r))
+    return 0 if r["load_runs_s"] < r["goal_s"] or not args.check else 1
 
 
 def cmd_sweep(args):
@@ -159,7 +173,7 @@ def _sweep_parser(sub):
     desc = ("run (or resume) dock-sweep's sweep on a Dask cluster: the same request options and results "
             "directory as dock-sweep (either program resumes the other's); docs/distributed.md. Exit codes: "
             "dock-sweep's (0 done, 1 run error / interrupted, 2 usage, 3 directory refused or I/O), 4 the "
-            "cluster did not answer or start.")
+            "cluster did not answer or start, 5 the scheduler was lost during the sweep.")
     sp = sub.add_parser("sweep", help="run a sweep on a Dask cluster (dock-sweep's options)", description=desc,
                         add_help=False, allow_abbrev=False,
                         usage="dock-tools sweep [--scheduler local|tcp://HOST:PORT] [driver options] --out DIR "
@@ -170,20 +184,33 @@ def _sweep_parser(sub):
                          "core (--jobs N sets the count); or the address of a running scheduler")
     sp.add_argument("--scheduler-file", metavar="FILE",
                     help="a running scheduler's file (dask scheduler --scheduler-file FILE), instead of --scheduler")
-    sp.add_argument("--batch-size", type=int, metavar="N",
-                    help=f"most runs per task (default {ds.MAX_BATCH}; smaller batches near the end)")
-    sp.add_argument("--connect-timeout", type=float, default=ds.DEFAULT_CONNECT_TIMEOUT_S, metavar="S",
-                    help=f"seconds to wait for a running scheduler to answer (default {ds.DEFAULT_CONNECT_TIMEOUT_S:g})")
-    sp.add_argument("--worker-wait", type=float, default=ds.DEFAULT_WORKER_WAIT_S, metavar="S",
-                    help="stop when the cluster has had no worker for S seconds "
+    sp.add_argument("--batch-size", metavar="N",
+                    help=f"most runs per task, 1..{ds.MAX_BATCH_SIZE} (default {ds.MAX_BATCH}; smaller batches "
+                         f"near the end)")
+    sp.add_argument("--connect-timeout", default=str(ds.DEFAULT_CONNECT_TIMEOUT_S), metavar="S",
+                    help=f"seconds, in (0, {ds.MAX_CONNECT_TIMEOUT_S:g}], for a running scheduler to answer, for a "
+                         f"scheduler file to appear and for a lost scheduler to come back "
+                         f"(default {ds.DEFAULT_CONNECT_TIMEOUT_S:g})")
+    sp.add_argument("--worker-wait", default=str(ds.DEFAULT_WORKER_WAIT_S), metavar="S",
+                    help=f"stop when the cluster has had no worker for S seconds, in (0, {ds.MAX_WORKER_WAIT_S:g}] "
                          f"(default {ds.DEFAULT_WORKER_WAIT_S:g})")
     sp.add_argument("--dashboard", nargs="?", const="127.0.0.1:8787", metavar="HOST:PORT",
-                    help="--scheduler local: serve Dask's dashboard (needs bokeh; default off; "
+                    help="--scheduler local: serve Dask's dashboard (needs bokeh, refused without it; default off; "
                          "127.0.0.1:8787 when no address is given)")
-    sp.add_argument("--dask-logs", action="store_true",
+    sp.add_argument("--dask-logs", "--verbose", action="store_true", dest="dask_logs",
                     help="let Dask's own warnings and errors through (default: the driver's messages only)")
     sp.set_defaults(func=cmd_sweep, sweep_args=[])
     return sp
+
+
+def _positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} is not >= 1")
+    return value
 
 
 def _g_options(sp):
@@ -229,34 +256,69 @@ def build_parser():
     sp.add_argument("--out", metavar="DIR", help="where to write the PNG (default: beside the log)")
     sp.set_defaults(func=cmd_inspect)
     sp = sub.add_parser("gmap", help="draw g over entrance offset and heading (survey Fig. 19)")
-    sp.add_argument("--out", metavar="FILE", default="gmap.png", help="PNG path (default gmap.png)")
+    sp.add_argument("--out", metavar="FILE|DIR", default="gmap.png",
+                    help="PNG path ending in .png, or a directory to write gmap.png in (default gmap.png)")
     sp.set_defaults(func=cmd_gmap)
     sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
     sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
     sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep here and keep it")
     sp.add_argument("--check", action="store_true", help="exit 1 when the 10 s goal is missed")
     sp.set_defaults(func=cmd_bench)
+    desc = ("write the runs of a sweep as one Parquet or CSV file (one row per run), or a run's log as one file "
+            "per channel (one row per message); docs/analysis.md")
+    sp = sub.add_parser("export", help="the runs of a sweep, or a run's log, as Parquet or CSV tables",
+                        description=desc)
+    sp.add_argument("source", help="a sweep directory or its results .lcmlog (the runs), or a run's .lcmlog "
+                                   "(dock-sim --log: the channels)")
+    sp.add_argument("--out", metavar="PATH",
+                    help="the runs: FILE.parquet or FILE.csv (default <sweep-dir>/runs.parquet); a run's log: a "
+                         "directory, one <CHANNEL>.parquet|csv per channel (default <log>-channels beside the log)")
+    sp.add_argument("--format", choices=("parquet", "csv"),
+                    help="a run's log: the files' format (default parquet); the runs: the default file's format "
+                         "(an --out file's extension decides otherwise)")
+    sp.set_defaults(func=cmd_export)
+    sp = sub.add_parser("bench-export", help="time load_runs against the scoring read, and the export, on a "
+                                             "synthetic 85,050-run results log (or --sweep DIR)")
+    sp.add_argument("--sweep", metavar="DIR", help="measure this sweep directory instead of a synthetic one")
+    sp.add_argument("--trials", type=_positive_int, default=50,
+                    help="trials per current of the synthetic sweep (default 50: 85,050 runs; 10: 17,010)")
+    sp.add_argument("--repeats", type=_positive_int, default=3, help="timed repetitions, best reported (default 3)")
+    sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep and the exports here and keep them")
+    sp.add_argument("--check", action="store_true", help="exit 1 when load_runs misses the 10 s goal")
+    sp.set_defaults(func=cmd_bench_export)
     _sweep_parser(sub)
     return p
 
 
+def _sweep_only_parser():
+    """The parser of `dock-tools sweep` alone: the sweep starts without the scoring modules' imports
+    (numpy, LCM), so that its signal handling is in place a few tens of milliseconds after start."""
+    p = argparse.ArgumentParser(prog="dock-tools")
+    _sweep_parser(p.add_subparsers(dest="command", required=True, metavar="COMMAND"))
+    return p
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["sweep"]:
+        return _main_sweep(argv)
+    from .logio import LogError, LogWarning
+    from .safe_write import OutputRefused
+    from .sweep import SweepError
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
-    if args.func is cmd_sweep:
-        args.sweep_args = extra  # dock-sweep's options, parsed by its own code
-    elif extra:
+    if args.func is cmd_sweep:  # an abbreviation or an option before the command: the slow path
+        return _main_sweep(argv)
+    if extra:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     warnings.simplefilter("ignore", LogWarning)  # the readers' warnings are printed as notes
+    warnings.showwarning = _warning_as_note       # any other (matplotlib, numpy): one line, no source line
     try:
         return args.func(args)
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
+        _quiet_stdout()
         return 1
-    except (LogError, SweepError) as exc:
+    except (LogError, SweepError, OutputRefused) as exc:
         print(f"dock-tools: error: {exc}", file=sys.stderr)
     except OSError as exc:
         name = f"{exc.filename}: " if exc.filename else ""
@@ -269,11 +331,43 @@ def main(argv=None):
         print(f"dock-tools: error: {_input_of(args)}: input too large or too deeply nested "
               f"({type(exc).__name__})", file=sys.stderr)
     except Exception as exc:  # noqa: BLE001 - the promise is one line, never a traceback
-        if os.environ.get("DOCK_TOOLS_TRACEBACK"):
-            raise
-        print(f"dock-tools: error: {_input_of(args)}: unexpected {type(exc).__name__}: {_one_line(exc)} "
-              f"(DOCK_TOOLS_TRACEBACK=1 shows where)", file=sys.stderr)
+        _unexpected(exc, _input_of(args))
     return EXIT_ERROR
+
+
+def _main_sweep(argv):
+    """`dock-tools sweep`: dock-sweep's exit codes (dask_sweep), one line for anything unexpected."""
+    args, extra = _sweep_only_parser().parse_known_args(argv)
+    args.sweep_args = extra  # dock-sweep's options, parsed by its own code
+    try:
+        return args.func(args)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 1
+    except KeyboardInterrupt:  # before the sweep's own handler was installed
+        print("dock-tools sweep: interrupted", file=sys.stderr)
+        return 1
+    except Exception as exc:  # noqa: BLE001 - the promise is one line, never a traceback
+        _unexpected(exc, "dock-tools sweep")
+    return EXIT_ERROR
+
+
+def _warning_as_note(message, category, filename, lineno, file=None, line=None):
+    print(f"dock-tools: note: {category.__name__}: {_one_line(message)}", file=sys.stderr)
+
+
+def _quiet_stdout():
+    try:
+        sys.stdout = open(os.devnull, "w")
+    except OSError:
+        pass
+
+
+def _unexpected(exc, where):
+    if os.environ.get("DOCK_TOOLS_TRACEBACK"):
+        raise exc
+    print(f"dock-tools: error: {where}: unexpected {type(exc).__name__}: {_one_line(exc)} "
+          f"(DOCK_TOOLS_TRACEBACK=1 shows where)", file=sys.stderr)
 
 
 def _one_line(exc):
@@ -282,7 +376,8 @@ def _one_line(exc):
 
 def _input_of(args):
     """The file or directory a command was given (for messages)."""
-    return getattr(args, "sweep_dir", None) or getattr(args, "log", None) or "dock-tools"
+    return (getattr(args, "sweep_dir", None) or getattr(args, "log", None) or getattr(args, "source", None)
+            or "dock-tools")
 
 
 if __name__ == "__main__":

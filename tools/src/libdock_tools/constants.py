@@ -39,7 +39,9 @@ METHOD_NAMES = {
 METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 
 # --- outcomes (run_result_t.outcome) ----------------------------------------------------------
-OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault"}
+OUTCOME_NAMES = {0: "docked", 1: "missed", 2: "timeout", 3: "stuck", 4: "diverged", 5: "guidance_fault",
+                 6: "vehicle_lost",  # 6: a split run's vehicle process stopped answering
+                 7: "link_fault"}  # 7: the PIL link or its emulator failed, not the law: left out of the scores
 OUTCOME_CODES = {name: code for code, name in OUTCOME_NAMES.items()}
 
 # --- law phases (dock_mode_t) -----------------------------------------------------------------
