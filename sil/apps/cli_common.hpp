@@ -59,7 +59,7 @@ int connect_timeout_ms(double seconds);
 /// The firmware image's identity for a PIL sweep's manifest: its SHA-256 (hex). Throws UsageError.
 std::string firmware_identity(const PilEndpoint& endpoint);
 
-/// Adds --version: "PROGRAM VERSION (result schema 2, manifest version 2)" on stdout, exit 0.
+/// Adds --version: "PROGRAM VERSION (result schema 3, manifest version 2)" on stdout, exit 0.
 void add_version_flag(CLI::App& app, const std::string& program);
 
 /// Parses exactly n comma-separated finite numbers; throws UsageError naming the option.

@@ -243,7 +243,7 @@ START_TEST(test_log_write_rule) {
     stat(log.c_str(), &after);
     ck_assert(after.st_ino != before.st_ino && after.st_size > 1000);
     r = run("--version");
-    ck_assert_msg(r.code == 0 && contains(r.output, "dock-sim ") && contains(r.output, "result schema 2"), "%s",
+    ck_assert_msg(r.code == 0 && contains(r.output, "dock-sim ") && contains(r.output, "result schema 3"), "%s",
                   r.output.c_str());
     std::string cmd = "rm -rf '" + d + "'";
     ck_assert_int_eq(std::system(cmd.c_str()), 0);

@@ -86,7 +86,7 @@ def _is_num(v):
 
 def check_manifest(m, mpath):
     """Checks a parsed manifest by format and version, as dock-sweep does (sil::parse_manifest):
-    format name, manifest_version 2 (1 is refused by name), result schema 2, each field's type and
+    format name, manifest_version 2 (1 is refused by name), result schema 3, each field's type and
     range, run_count. Raises SweepError naming the file and the field."""
     def bad(why):
         raise SweepError(f"{mpath}: {why}")
