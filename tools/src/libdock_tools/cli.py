@@ -115,6 +115,25 @@ def cmd_inspect(args):
     return 0
 
 
+def cmd_go_around(args):
+    from . import supervisor
+    c = supervisor.compare(args.single, args.go_around)
+    _say_notes(c.notes)
+    print(supervisor.markdown(c), end="")
+    if args.logs:
+        import glob
+        paths = sorted(glob.glob(os.path.join(args.logs, "*.lcmlog")))
+        traces = [supervisor.trace_run_log(p) for p in paths]
+        went = [t for t in traces if t.approaches > 1]
+        touching = sum(t.contact_samples > 0 for t in went)
+        nose = max((t.nose_max_going_around_m for t in went), default=float("nan"))
+        print(f"\nrun logs read: {len(paths)}, {len(went)} went around; contact while going around in {touching}; "
+              f"largest nose x while going around {nose:.2f} m (mouth plane at {supervisor.MOUTH_X_M} m)")
+        if touching:
+            return 1
+    return 0
+
+
 def cmd_gmap(args):
     from . import plots
     print(plots.gmap_figure(args.out))  # the path written
@@ -259,6 +278,14 @@ def build_parser():
     sp.add_argument("--out", metavar="FILE|DIR", default="gmap.png",
                     help="PNG path ending in .png, or a directory to write gmap.png in (default gmap.png)")
     sp.set_defaults(func=cmd_gmap)
+    desc = ("compare a sweep without the go-around supervisor with the same sweep run with --supervisor go-around: "
+            "scores, docked runs, attempts, time and thruster effort per level and method (docs/go-around.md)")
+    sp = sub.add_parser("go-around", help="the supervisor's sweep against the single attempt", description=desc)
+    sp.add_argument("single", help="the sweep directory without the supervisor")
+    sp.add_argument("go_around", help="the same request's sweep directory with --supervisor go-around")
+    sp.add_argument("--logs", metavar="DIR", help="also read the run logs in DIR (dock-sweep --log-run) and check "
+                                                  "that no run touched the station while going around (exit 1 if one did)")
+    sp.set_defaults(func=cmd_go_around)
     sp = sub.add_parser("bench-score", help="time reading + scoring a synthetic 85,050-run results log")
     sp.add_argument("--repeats", type=int, default=3, help="timed repetitions, best reported (default 3)")
     sp.add_argument("--keep", metavar="DIR", help="write the synthetic sweep here and keep it")
