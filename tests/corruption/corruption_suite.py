@@ -97,7 +97,7 @@ def contract_valid(v, m):
     mouth = [f for f, _ in LAYOUT if f.startswith("mouth_") and f != "mouth_crossed"]
     throat = [f for f, _ in LAYOUT if f.startswith("throat_") and f != "throat_crossed"]
     doubles = [f for f, t in LAYOUT if t == "double"]
-    if v["schema_version"] != 2 or v["level"] not in (1, 2, 3) or METHODS.get(v["method_id"]) != v["method"]:
+    if v["schema_version"] != 3 or v["level"] not in (1, 2, 3) or METHODS.get(v["method_id"]) != v["method"]:
         return "identity"
     if OUTCOMES.get(v["outcome"]) != v["outcome_name"]:
         return "outcome"
@@ -113,6 +113,8 @@ def contract_valid(v, m):
         return "section not crossed with values"
     if v["trial"] < 0 or v["current_index"] < -1 or v["contact_steps"] < 0:
         return "counts"
+    if v["thruster_effort_ns"] < 0 or not 1 <= v["attempts"] <= 9:
+        return "effort or attempts"
     if abs(v["current_x_mps"]) > 5 or abs(v["current_y_mps"]) > 5 or abs(v["start_x_m"]) > 5000.5 or \
             abs(v["start_y_m"]) > 5000.5 or not 0 < v["dock_speed_mps"] <= 1.5 or \
             not 0 < v["time_limit_s"] <= 36000 or v["sim_time_s"] < 0 or not v["vehicle_mass_kg"] > 0 or \
@@ -134,6 +136,12 @@ def contract_valid(v, m):
                                                                                        st["heading_rad"]))
     if abs(v["start_x_m"] - st["x_m"]) > dp or abs(v["start_y_m"] - st["y_m"]) > dp or abs(dpsi) > dh:
         return "start"
+    most = 1  # without the supervisor; with it its max_attempts (default 3, docs/parameters.md)
+    if "supervisor" in m:
+        most = next((int(float(x.split("=", 1)[1])) for x in m.get("supervisor_settings", [])
+                     if x.startswith("go-around.max_attempts=")), 3)
+    if v["attempts"] > most:
+        return "attempts beyond the manifest's"
     prefix = METHODS[v["method_id"]].decode() + "."
     if v["law_settings"] != ";".join(x for x in m["law_settings"] if x.startswith(prefix)).encode():
         return "law settings"
