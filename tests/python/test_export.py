@@ -236,7 +236,7 @@ def test_bench_export_on_a_given_sweep(varied_sweep, capsys):
     assert rc == 0, err
     lines = out.splitlines()
     assert lines[0].startswith(f"data-frame benchmark: 72 RUN_RESULT events") and f"sweep {varied_sweep}" in lines[0]
-    assert "72 rows x 53 columns" in lines[2] and "per pair: " in lines[3]
+    assert "72 rows x 55 columns" in lines[2] and "per pair: " in lines[3]
     assert lines[4].startswith("  CPU time of this process") and "ratio" in lines[4]
     assert lines[5].startswith("  export Parquet (load + write): ") and lines[6].startswith("  export CSV")
     assert sorted(os.listdir(varied_sweep)) == ["manifest.json", "results.lcmlog"]   # nothing written there
@@ -249,7 +249,7 @@ def test_bench_export_on_a_given_sweep(varied_sweep, capsys):
 def test_bench_export_figures(tmp_path):
     from libdock_tools.bench import run_frame_bench
     r = run_frame_bench(work_dir=str(tmp_path), repeats=1, keep=True, trials=1)
-    assert r["synthetic"] and r["runs"] == r["rows"] == 1701 and r["columns"] == 53
+    assert r["synthetic"] and r["runs"] == r["rows"] == 1701 and r["columns"] == 55
     assert r["ratio"] == pytest.approx(r["load_runs_s"] / r["read_s"]) and len(r["pair_ratios"]) == 1
     assert r["ratio_cpu"] == pytest.approx(r["load_runs_cpu_s"] / r["read_cpu_s"])
     for fmt in ("parquet", "csv"):

@@ -35,7 +35,7 @@ UNIT_SUFFIXES = (
 # count, "-" not a quantity (an identity, a name, a code, a flag or a text).
 DIMENSIONLESS = {
     # runs (dock.run_result_t and the columns load_runs adds)
-    "schema_version": ("-", "layout version of dock.run_result_t (2)"),
+    "schema_version": ("-", "layout version of dock.run_result_t (3)"),
     "level": ("-", "benchmark level 1, 2 or 3"),
     "method": ("-", "method name (pure-pursuit ... sliding-path); in GUIDANCE_REF the dock_method_t id"),
     "method_id": ("-", "dock_method_t id of the method"),
@@ -49,6 +49,7 @@ DIMENSIONLESS = {
     "mouth_crossed": ("-", "flag: 1 when the nose crossed the mouth plane (section 1)"),
     "throat_crossed": ("-", "flag: 1 when the nose crossed the throat plane (section 2)"),
     "contact_steps": ("count", "plant steps with vehicle-station contact"),
+    "attempts": ("count", "approaches begun: 1 without the go-around supervisor, else 1..max_attempts"),
     "g_survey": ("1", "geometric value g (eq. 46), reading 'survey'; min(g, 0) when not docked, -1 when not crossed"),
     "g_nose": ("1", "geometric value g (eq. 46), reading 'nose'; same rules"),
     "g_course": ("1", "geometric value g (eq. 46), reading 'course'; same rules"),
