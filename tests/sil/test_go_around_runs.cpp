@@ -202,6 +202,12 @@ START_TEST(test_bad_specs) {
     s = spec_of(3, 1, 0.0, 0.0, -60.0);
     s.supervisor_settings = {sil::parse_supervisor_setting("go-around.max_attempts=2")};
     ck_assert(sil_test::throws<std::invalid_argument>([&] { sil::check_run_spec(s); }));
+    // a split run: dock-vehicle runs the law alone, so the supervisor is refused there
+    s = supervised(spec_of(3, 1, 0.0, 0.0, -60.0));
+    s.wire.lcm_url = "memq://";
+    sil::check_run_spec(s);  // the live tap alone is fine
+    s.wire.external_vehicle = true;
+    ck_assert(sil_test::throws<std::invalid_argument>([&] { sil::check_run_spec(s); }));
     // settings the supervisor's own check refuses: a fractional count, a stand-off inside the gate
     ck_assert(sil_test::throws<std::invalid_argument>(
         [] { (void)supervised(sil::RunSpec{}, {"go-around.max_attempts=2.5"}); }));
