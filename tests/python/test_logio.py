@@ -221,7 +221,7 @@ def test_old_schema_results_are_refused_by_name(tmp_path, schema):
         logio.read_run_log(p)
 
 
-# --- the reader contract on the shared fixtures (tests/data/contract, also read by test_sweep.cpp)
+# --- the reader contract on the shared fixtures (tests/data/contract, also read by test_results_log.cpp)
 
 CONTRACT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "contract")
 
@@ -281,7 +281,7 @@ def test_manifest_checks_by_format_and_version(tmp_path):
         with pytest.raises(SweepError, match=match):
             load_manifest(str(tmp_path))
     refused({**good, "manifest_version": 1}, "manifest_version 1 .written by an older dock-sweep")
-    refused({**good, "manifest_version": "2"}, "manifest_version '2'")
+    refused({**good, "manifest_version": "2"}, '"manifest_version" is not an integer')
     refused({**good, "format": "x"}, '"format" is not')
     refused({**good, "trials": "2"}, '"trials" is not an integer')
     refused({**good, "trials": True}, '"trials" is not an integer')
@@ -291,7 +291,7 @@ def test_manifest_checks_by_format_and_version(tmp_path):
     refused({**good, "station_estimate": "gps"}, '"station_estimate"')
     refused({**good, "run_count": 17}, "run_count 17 does not match its own request .16.")
     refused({**good, "start": [0, 0]}, '"start" is not an object')
-    refused([1, 2], "expected a JSON object")
+    refused([1, 2], "not a JSON object")
     refused(b"[" * 30000, "nested 30000 levels deep, more than the 16")
     refused(b'{"format": "\xff"}', "not UTF-8")
     refused(b"{not json", r"not valid JSON \(line 1")
@@ -301,7 +301,9 @@ def test_manifest_checks_by_format_and_version(tmp_path):
     assert load_manifest(str(tmp_path))[0]["supervisor"] == "go-around"
     refused({**sup, "supervisor": "loop"}, '"supervisor" is not "go-around"')
     refused({**sup, "supervisor_settings": ["pgcc.lookahead_m=3"]}, '"supervisor_settings" is not a list')
-    refused({**sup, "guidance": "pil"}, '"supervisor" with "guidance": "pil"')
+    refused({**sup, "guidance": "pil"}, '"supervisor" in the manifest of a "pil" sweep')
+    refused({**good, "supervisor": "go-around"}, '"supervisor" without "supervisor_settings"')
+    refused({**good, "result_schema_version": 2}, 'result_schema_version 2 .written by an older dock-sweep')
     refused({**good, "supervisor_settings": []}, '"supervisor_settings" without "supervisor"')
 
 
