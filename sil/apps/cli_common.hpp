@@ -28,10 +28,10 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program);
 /// Adds --set (repeatable) and --station-estimate fixes|filtered.
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate);
 
-/// Resolves the --set texts of the laws through libdock's parameter table and normalises them (see
-/// normalise_law_settings); the supervisor's (go-around.NAME=VALUE) are left to
+/// Resolves the --set texts through the settings catalog (sil/run/settings.hpp: the laws' and the
+/// bench's tables) and normalises them; the supervisor's (go-around.NAME=VALUE) are left to
 /// resolve_supervisor_sets. Throws UsageError naming the option.
-std::vector<LawSetting> resolve_sets(const std::vector<std::string>& sets);
+std::vector<Setting> resolve_sets(const std::vector<std::string>& sets);
 
 /// Adds --supervisor go-around (docs/go-around.md).
 void add_supervisor_option(CLI::App& app, std::string* supervisor);

@@ -24,9 +24,9 @@
 #include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/run/settings.hpp"
 #include "sil/sweep/sweep_dir.hpp"
 #include "sil/sweep/sweep_request.hpp"
-#include "sil/vehicle/law_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace {
@@ -92,8 +92,9 @@ void build(CLI::App& app, Line* l) {
         ->check(CLI::IsMember({"internal", "external"}))
         ->capture_default_str();
     app.add_option("--list-params", l->list_params,
-                   "print the parameter table of a method, or of the go-around supervisor (units, ranges, defaults)")
-        ->type_name("METHOD|go-around");
+                   "print the parameter table of a method, of usbl, dvl, ahrs, depth, navigation, station or of "
+                   "the go-around supervisor (units, ranges, defaults, sources)")
+        ->type_name("TABLE|go-around");
 }
 
 sil::RunSpec spec_of(const Line& l) {
@@ -118,10 +119,9 @@ sil::RunSpec spec_of(const Line& l) {
     if (!l.log.empty()) spec.log_path = l.log;
     spec.zero_wall_time = l.zero_wall_time;
     spec.law_settings = sil::cli::resolve_sets(l.sets);
-    for (const sil::LawSetting& x : spec.law_settings) {
-        if (x.method_id != spec.method_id) {
-            throw sil::cli::UsageError("--set " + sil::law_setting_text(x) + ": not a parameter of --method " +
-                                       l.method);
+    for (const sil::Setting& x : spec.law_settings) {
+        if (sil::is_law_table(x.table_id) && x.table_id != spec.method_id) {
+            throw sil::cli::UsageError("--set " + sil::setting_text(x) + ": not a parameter of --method " + l.method);
         }
     }
     spec.station_estimate = l.station_estimate;
@@ -199,13 +199,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (app.count("--list-params") > 0) {
-            int id = 0;
+            std::string text;
             try {
-                id = sil::method_id(l.list_params);
+                text = sil::setting_table_text(l.list_params);
             } catch (const std::invalid_argument& e) {
                 throw sil::cli::UsageError(std::string("--list-params: ") + e.what());
             }
-            std::fputs(sil::law_param_table_text(id).c_str(), stdout);
+            std::fputs(text.c_str(), stdout);
             return 0;
         }
         if (app.count("--method") > 0 && sil::trim(l.method).empty())

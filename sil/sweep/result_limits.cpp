@@ -14,7 +14,8 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/outcome.hpp"
-#include "sil/vehicle/law_settings.hpp"
+#include "sil/run/settings.hpp"
+#include "sil/sensing/sensing_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 
 namespace sil {
@@ -83,6 +84,7 @@ struct Table {
     std::string estimate_list;  // "truth, fixes, fixes-gated or filtered"
     std::string level1_estimate;
     std::string attempts_message;  // "{value}" the run's attempts, "{most}" the manifest's bound
+    std::string truth_setting;     // the setting that gives the laws the truth at Levels 2/3
     std::vector<const Field*> doubles;
 };
 
@@ -154,6 +156,7 @@ Table load_table() {
         field_named(st.at("field").get<std::string>());
         t.estimates = st.at("names").get<std::vector<std::string>>();
         t.level1_estimate = st.at("level1").get<std::string>();
+        t.truth_setting = st.at("truth_setting").get<std::string>();
         for (std::size_t i = 0; i < t.estimates.size(); ++i)
             t.estimate_list += (i == 0 ? "" : i + 1 == t.estimates.size() ? " or " : ", ") + t.estimates[i];
     } catch (const json::exception& e) {
@@ -239,9 +242,11 @@ std::string check_result_fields(const Result& r) {
     for (const std::string& e : t.estimates)
         known = known || r.station_estimate == e;
     if (!known) return "station estimate '" + printable(r.station_estimate) + "' is not " + t.estimate_list;
-    if ((r.level == 1) != (r.station_estimate == t.level1_estimate)) {
+    // the level-1 estimate at Level 1, and at Levels 2/3 only with the navigation's truth as information
+    const bool truth_setting = r.law_settings.find(t.truth_setting) != std::string::npos;
+    if ((r.level == 1 || truth_setting) != (r.station_estimate == t.level1_estimate)) {
         return "station estimate '" + printable(r.station_estimate) + "' at level " + std::to_string(r.level) + " (" +
-               t.level1_estimate + " at level 1 only)";
+               t.level1_estimate + " at level 1 only, or with " + t.truth_setting + ")";
     }
     return "";
 }
@@ -266,7 +271,10 @@ std::string check_result_against(const Result& r, const WorkList& work, std::siz
         return "run " + to_string(key) + " started at " + format_number(r.start_x_m) + "," +
                format_number(r.start_y_m) + ", not at the manifest's start";
     }
-    const std::string estimate = l1 ? table().level1_estimate : q.station_estimate;
+    const RunSpec spec = make_run_spec(q, w);
+    const bool truth =
+        l1 || sensing_config(spec.law_settings).information == static_cast<int>(NavigationInformation::Truth);
+    const std::string estimate = truth ? table().level1_estimate : q.station_estimate;
     if (r.station_estimate != estimate) {
         return "run " + to_string(key) + " has station estimate '" + printable(r.station_estimate) +
                "', the manifest '" + estimate + "'";
@@ -281,7 +289,7 @@ std::string check_result_against(const Result& r, const WorkList& work, std::siz
         }
         return "run " + to_string(key) + " " + text;
     }
-    const std::string settings = law_settings_text(make_run_spec(q, w).law_settings);
+    const std::string settings = settings_text(spec.law_settings);
     if (r.law_settings != settings) {
         return "run " + to_string(key) + " has law settings '" + printable(r.law_settings) + "', the manifest '" +
                settings + "'";

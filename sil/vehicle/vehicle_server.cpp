@@ -17,6 +17,7 @@
 #include <dock/vehicle_state_t.hpp>
 
 #include "sil/messaging/bus.hpp"
+#include "sil/sensing/sensing_settings.hpp"
 #include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/vehicle_side.hpp"
 
@@ -113,7 +114,7 @@ class Server {
             return "the run asks for method " + method_text(s.method_id) + ", this vehicle runs " +
                    method_text(config_.method_id);
         }
-        const std::string mine = law_settings_text(config_.law_settings);
+        const std::string& mine = config_.settings_text;
         if (s.law_settings != mine) {
             return "the run asks for law settings '" + s.law_settings + "', this vehicle has '" + mine + "'";
         }
@@ -139,11 +140,16 @@ class Server {
         g.dt_s = start_.guidance_period_s;
         g.dock_speed_mps = start_.dock_speed_mps;
         g.yaw_rate_max_radps = config_.control.yaw_rate_max_radps;
-        g.law_settings = config_.law_settings;
+        g.law_settings = config_.settings;
         g.pil = config_.pil;
         const StationEstimate mode = parse_station_estimate(start_.station_estimate);
-        side_.reset(new VehicleSide(bus_, start_.level, prior, mode, g, config_.control, true));
-        if (start_.level == 1) {
+        // the navigation's rows of the settings (the sensors' are the plant's); with
+        // navigation.information=truth the navigation passes PLANT_TRUTH at every level
+        const SensingConfig sensing = sensing_config(config_.settings);
+        const bool truth = start_.level >= 2 && sensing.information == static_cast<int>(NavigationInformation::Truth);
+        side_.reset(
+            new VehicleSide(bus_, start_.level, prior, mode, g, config_.control, true, sensing.navigation, truth));
+        if (start_.level == 1 || truth) {
             link_.inbound<dock::plant_truth_t>(bus_, channel::kPlantTruth);
             inputs_ = {channel::kPlantTruth};
         } else {
@@ -170,7 +176,7 @@ class Server {
         m.utime = utime;
         m.outputs_sent = link_.messages_sent();
         m.method_id = static_cast<int8_t>(config_.method_id);
-        m.law_settings = law_settings_text(config_.law_settings);
+        m.law_settings = config_.settings_text;
         m.guidance = guidance_kind(config_.pil);
         m.text = text;
         return link_.send(channel::kVehicleState, m);

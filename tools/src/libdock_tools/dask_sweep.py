@@ -341,11 +341,12 @@ def _dock_sweep_message(line):
     return line[len("dock-sweep: "):] if line.startswith("dock-sweep: ") else line
 
 
-def main(opts, sweep_args):
+def main(opts, sweep_args, client=None):
     """Runs `dock-tools sweep`; opts: the driver's own options (argparse namespace), sweep_args:
-    dock-sweep's command line. Returns the exit code."""
+    dock-sweep's command line. client: a Dask client to use (and leave open) instead of the one
+    opts name (dock-tools sensitivity runs its rows on one cluster). Returns the exit code."""
     with Stop() as stop:
-        return _main(opts, sweep_args, stop)
+        return _main(opts, sweep_args, stop, client)
 
 
 def _driver_options(opts, nat, sweep_args):
@@ -370,7 +371,8 @@ def _driver_options(opts, nat, sweep_args):
     return scheduler, line
 
 
-def _main(opts, sweep_args, stop):
+def _main(opts, sweep_args, stop, client=None):
+    own_client = client is None
     t0 = time.monotonic()
     try:
         nat = native()
@@ -386,9 +388,9 @@ def _main(opts, sweep_args, stop):
         return EXIT_USAGE
     log_level = quiet_dask_logs(not opts.dask_logs)
 
-    client = cluster = None
+    cluster = None
     try:
-        if scheduler != "local":  # a running cluster: it must answer before anything is written
+        if own_client and scheduler != "local":  # a running cluster: it must answer before anything is written
             client = connect(scheduler, opts.scheduler_file, opts.connect_timeout, stop)
         try:
             directory = nat.Directory(line.out_dir, work, line.force_new)
@@ -429,7 +431,8 @@ def _main(opts, sweep_args, stop):
         say(str(exc))
         return EXIT_USAGE
     finally:
-        _close(client, cluster)
+        if own_client:
+            _close(client, cluster)
 
 
 def _verdict(result, remaining):
