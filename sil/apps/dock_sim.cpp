@@ -39,7 +39,7 @@ struct Line {
     double dock_speed = 0.0, time_limit = 0.0;
     bool zero_wall_time = false;
     std::vector<std::string> sets;
-    std::string pil;
+    std::string pil, supervisor;
     std::string lcm_url, vehicle = "internal";
     double realtime = 1.0, connect_timeout_s = 10.0;
     int peer_timeout_ms = 2000;
@@ -73,6 +73,7 @@ void build(CLI::App& app, Line* l) {
     app.add_flag("--zero-wall-time", l->zero_wall_time, "write wall_time_s = 0 (byte-comparable logs)");
     sil::cli::add_law_options(app, &l->sets, &l->station_estimate);
     sil::cli::add_pil_option(app, &l->pil);
+    sil::cli::add_supervisor_option(app, &l->supervisor);
     sil::cli::add_wire_options(app, &l->lcm_url, &l->connect_timeout_s, &l->peer_timeout_ms,
                                "also publish every message of the run on a real LCM at URL (udpm://..., tcpq://...): "
                                "lcm-spy and lcm-logger see it live; with --vehicle external, the link to dock-vehicle");
@@ -89,9 +90,9 @@ void build(CLI::App& app, Line* l) {
         ->check(CLI::IsMember({"internal", "external"}))
         ->capture_default_str();
     app.add_option("--list-params", l->list_params,
-                   "print the parameter table of a method or of usbl, dvl, ahrs, depth, navigation, station (units, "
-                   "ranges, defaults, sources)")
-        ->type_name("TABLE");
+                   "print the parameter table of a method, of usbl, dvl, ahrs, depth, navigation, station or of "
+                   "the go-around supervisor (units, ranges, defaults, sources)")
+        ->type_name("TABLE|go-around");
 }
 
 sil::RunSpec spec_of(const Line& l) {
@@ -122,6 +123,8 @@ sil::RunSpec spec_of(const Line& l) {
         }
     }
     spec.station_estimate = l.station_estimate;
+    spec.supervisor = l.supervisor;
+    spec.supervisor_settings = sil::cli::resolve_supervisor_sets(l.sets, l.supervisor);
     spec.wire.lcm_url = l.lcm_url;
     spec.wire.external_vehicle = l.vehicle == "external";
     if (spec.wire.external_vehicle && l.lcm_url.empty()) {
@@ -189,6 +192,10 @@ int main(int argc, char** argv) {
     if (parsed >= 0) return parsed;
     sil::RunSpec spec;
     try {
+        if (app.count("--list-params") > 0 && l.list_params == sil::kGoAroundName) {
+            std::fputs(sil::supervisor_param_table_text().c_str(), stdout);
+            return 0;
+        }
         if (app.count("--list-params") > 0) {
             std::string text;
             try {
@@ -219,10 +226,10 @@ int main(int argc, char** argv) {
         sil::check_run_spec(spec);  // before anything is written
         const dock::run_result_t r = sil::run_one(spec);
         std::printf("method=%s level=%d current=%.3f,%.3f current_index=%d trial=%d outcome=%s mouth_crossed=%d "
-                    "mouth_y=%.4f m mouth_heading=%.3f deg sim_time=%.2f s wall_time=%.4f s\n",
+                    "mouth_y=%.4f m mouth_heading=%.3f deg attempts=%d sim_time=%.2f s wall_time=%.4f s\n",
                     r.method.c_str(), r.level, r.current_x_mps, r.current_y_mps, r.current_index, r.trial,
                     r.outcome_name.c_str(), r.mouth_crossed, r.mouth_nose_y_m, r.mouth_heading_rad * 180.0 / sil::kPi,
-                    r.sim_time_s, r.wall_time_s);
+                    r.attempts, r.sim_time_s, r.wall_time_s);
         if (!r.law_settings.empty()) std::printf("law_settings=%s\n", r.law_settings.c_str());
         if (spec.pil.report) print_pil(*spec.pil.report);
         if (spec.wire.report) {

@@ -82,8 +82,16 @@ ResultsLogScan scan_results(const unsigned char* d, std::size_t size, const std:
                 } else if (data_len >= 8 && be(payload, 8) == limits.schema1_fingerprint) {
                     throw std::runtime_error(name +
                                              ": a schema 1 results log (written by an older dock-sweep, before the "
-                                             "entrance recorded the vehicle's {B} pose); this build reads schema 2: "
-                                             "use another --out directory (the file is left as it is)");
+                                             "entrance recorded the vehicle's {B} pose); this build reads schema " +
+                                             std::to_string(limits.schema_version) +
+                                             ": use another --out directory (the file is left as it is)");
+                } else if (data_len >= 8 && be(payload, 8) == limits.schema2_fingerprint) {
+                    throw std::runtime_error(name +
+                                             ": a schema 2 results log (written by an older dock-sweep, before the "
+                                             "run result recorded its attempts and thruster effort); this build reads "
+                                             "schema " +
+                                             std::to_string(limits.schema_version) +
+                                             ": use another --out directory (the file is left as it is)");
                 } else {
                     dock::run_result_t r;
                     int used = -1;

@@ -79,7 +79,7 @@ class Agreement:
         _, py = parse_manifest_text(raw)
         py = py or None
         if table_only:
-            if cpp is None or not cpp.startswith('"law_settings": ') or py is not None:
+            if cpp is None or not cpp.startswith(('"law_settings": ', '"supervisor_settings": ')) or py is not None:
                 self.fail(name, f"want dock-sweep alone to refuse it through libdock's table: dock-sweep {cpp!r}, "
                                 f"tools {py!r}")
             self.table_only += 1
@@ -134,7 +134,7 @@ class Agreement:
         M("misspelt-guidance", self.edit(guidnce="pil"), want="refuse")
         # each property: wrong types, values beyond each bound
         bad = {
-            "result_schema_version": [1, 3, 2.0, "2", None],
+            "result_schema_version": [1, 2, 4, 3.0, "3", None],
             "software_version": [7, "x" * 257, None], "synthetic": ["yes", 1],
             "levels": [[], [1, 4], [0], [1, 1], [1.0], "1", [True], None, [[1]]],
             "methods": [[], ["pgcc", "pgcc"], ["PGCC", "touchdown"], [2, 5], "pgcc"],
@@ -159,6 +159,10 @@ class Agreement:
             "guidance": ["gpu", True, "", None],
             "pil_firmware_sha256": ["a" * 63, "a" * 65, "A" * 64, "g" * 64, "a" * 64 + "\n", " " + "a" * 64, 7, None,
                                     ["a" * 64]],
+            "supervisor": ["other", "Go-around", "", 1, None, ["go-around"]],
+            "supervisor_settings": [{}, "go-around.max_attempts=2", [7], ["go-around.max_attempts"],
+                                    ["go-around.max_attempts=2.0"], ["pgcc.lookahead_m=4"], ["go-around.max_attempts=2\n"],
+                                    ["go-around.max_attempts=2", "go-around.max_attempts=2"], None],
             "run_count": [17, 15, 0, -1, 16.0, "16", 2000001, None],
             "results_log": ["other.lcmlog", 1], "results_channel": ["RUN_RESULTS"],
             "event_timestamp": ["a time"],
@@ -179,12 +183,19 @@ class Agreement:
         M("run-count-grid", self.edit(currents_v_mps=[0.1], grid_size=2), want="refuse")
         M("firmware-hash-host-absent", self.edit(pil_firmware_sha256="a" * 64), want="refuse")
         M("firmware-hash-host", self.edit(guidance="host", pil_firmware_sha256="a" * 64), want="refuse")
+        # the go-around supervisor: both keys or neither, not on the PIL firmware
+        M("supervisor-without-settings", self.edit(supervisor="go-around"), want="refuse")
+        M("settings-without-supervisor", self.edit(supervisor_settings=[]), want="refuse")
+        M("supervisor-pil", self.edit(supervisor="go-around", supervisor_settings=[], guidance="pil"), want="refuse")
         # accepted edits: the manifest alone cannot tell them from the original (issue 18, item 12:
         # dock-sweep refuses a resume of them by its command line; the tools note what the results
         # cannot confirm: libdock_tools.sweep.unconfirmed_claims)
         for name, kw in {"guidance-pil": dict(guidance="pil"), "guidance-absent": dict(guidance=DROP),
                          "guidance-pil-firmware-hash": dict(guidance="pil", pil_firmware_sha256="0123456789abcdef" * 4),
                          "fixes-gated": dict(station_estimate="fixes-gated"),
+                         "supervisor": dict(supervisor="go-around", supervisor_settings=[]),
+                         "supervisor-setting": dict(supervisor="go-around",
+                                                    supervisor_settings=["go-around.max_attempts=2"]),
                          "grid-size-absent": dict(grid_size=DROP), "synthetic": dict(synthetic=True),
                          "setting": dict(law_settings=["pgcc.lookahead_m=4"]),
                          "settings-two-methods": dict(law_settings=["pgcc.lookahead_m=4", "touchdown.kp_rad_per_m=0.25"]),
@@ -195,6 +206,8 @@ class Agreement:
         for s in (["pgcc.nope=1"], ["pgcc.lookahead_m=4.00000001"], ["pgcc.lookahead_m=0.100000001"],
                   ["pgcc.lookahead_m=1e+09"], ["touchdown.kp_rad_per_m=0.25", "pgcc.lookahead_m=4"]):
             M(f"table-{s}", self.edit(law_settings=s), table_only=True)
+        for s in (["go-around.nope=1"], ["go-around.max_attempts=10"], ["go-around.max_attempts=3"]):
+            M(f"table-{s}", self.edit(supervisor="go-around", supervisor_settings=s), table_only=True)
 
     # -- results logs -------------------------------------------------------------------------
     def results(self, name, data):

@@ -60,3 +60,8 @@ add_test(NAME sil.format_agreement
   COMMAND "${LIBDOCK_PYTHON}" "${CMAKE_SOURCE_DIR}/tests/corruption/format_agreement.py" "$<TARGET_FILE:format-probe>"
           "${CMAKE_CURRENT_BINARY_DIR}/format_agreement")
 set_tests_properties(sil.format_agreement PROPERTIES LABELS "sil;corruption" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# test_sweep_kinds: the request beyond the protocol's kind (the go-around supervisor), fake runs.
+sil_add_check_test(test_sweep_kinds "${CMAKE_CURRENT_LIST_DIR}/test_sweep_kinds.cpp")
+target_link_libraries(test_sweep_kinds PRIVATE sil_cli)
+target_include_directories(test_sweep_kinds PRIVATE "${CMAKE_CURRENT_LIST_DIR}")

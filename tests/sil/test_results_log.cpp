@@ -10,9 +10,13 @@
 #include <libdock_formats/run_result_limits.hpp>
 #include <nlohmann/json.hpp>
 
+#include "libdock/go_around.h"
+#include "sil/run/run.hpp"
 #include "sil/run/run_spec_check.hpp"
 #include "sil/run/scenario.hpp"
+#include "sil/sweep/result_limits.hpp"
 #include "sil/sweep/results_log.hpp"
+#include "sil/vehicle/law_settings.hpp"
 
 #include "sweep_fixtures.hpp"  // last: it includes check.h
 
@@ -186,7 +190,13 @@ START_TEST(test_out_of_range_fields) {
         {"method id past the table", docked, [](dock::run_result_t& x) { x.method_id = 100; },
          "method id 100 is not 1.."},
         {"method name", docked, [](dock::run_result_t& x) { x.method = "pgcc2"; }, "method name 'pgcc2'"},
-        {"schema 3", docked, [](dock::run_result_t& x) { x.schema_version = 3; }, "schema_version 3 is not 2"},
+        {"schema 4", docked, [](dock::run_result_t& x) { x.schema_version = 4; }, "schema_version 4 is not 3"},
+        {"attempts 0", docked, [](dock::run_result_t& x) { x.attempts = 0; }, "attempts 0 is not 1..9"},
+        {"attempts 10", docked, [](dock::run_result_t& x) { x.attempts = 10; }, "attempts 10 is not 1..9"},
+        {"attempts without a supervisor", docked, [](dock::run_result_t& x) { x.attempts = 2; },
+         "made 2 attempts, the manifest allows 1"},
+        {"negative effort", docked, [](dock::run_result_t& x) { x.thruster_effort_ns = -1.0; },
+         "negative thruster effort"},
         {"start moved", docked, [](dock::run_result_t& x) { x.start_x_m = -41.0; }, "not at the manifest's start"},
         {"trial beyond the request", docked, [](dock::run_result_t& x) { x.trial = 3; }, "is not part of this sweep"},
         {"current off the grid", docked, [](dock::run_result_t& x) { x.current_y_mps += 0.01; }, "not the grid's"},
@@ -261,22 +271,28 @@ START_TEST(test_reader_contract_fixtures) {
 END_TEST
 
 START_TEST(test_schema1_log_refused) {
-    // a results log in the schema 1 layout (tests/data/README.md) is refused by name and left as it is
-    TmpDir tmp;
-    const std::string dir = tmp.sub("s");
-    SweepRequest r = small_request();
-    sil::run_sweep(r, quiet_options(dir), fake_run);
-    const std::string old_log = read_file(std::string(LIBDOCK_TEST_DATA_DIR) + "/results-schema1.events");
-    ck_assert_int_gt(old_log.size(), 28);
-    write_file(dir + "/results.lcmlog", old_log);
-    std::string msg;
-    try {
+    // results logs in the schema 1 and 2 layouts (tests/data/README.md) are refused by name and left
+    // as they are
+    for (const char* schema : {"1", "2"}) {
+        TmpDir tmp;
+        const std::string dir = tmp.sub("s");
+        SweepRequest r = small_request();
         sil::run_sweep(r, quiet_options(dir), fake_run);
-    } catch (const std::runtime_error& e) {
-        msg = e.what();
+        const std::string old_log =
+            read_file(std::string(LIBDOCK_TEST_DATA_DIR) + "/results-schema" + schema + ".events");
+        ck_assert_int_gt(old_log.size(), 28);
+        write_file(dir + "/results.lcmlog", old_log);
+        std::string msg;
+        try {
+            sil::run_sweep(r, quiet_options(dir), fake_run);
+        } catch (const std::runtime_error& e) {
+            msg = e.what();
+        }
+        ck_assert_msg(msg.find(std::string("schema ") + schema + " results log") != std::string::npos, "message: %s",
+                      msg.c_str());
+        ck_assert_msg(msg.find("this build reads schema 3") != std::string::npos, "message: %s", msg.c_str());
+        ck_assert(read_file(dir + "/results.lcmlog") == old_log);
     }
-    ck_assert_msg(msg.find("schema 1 results log") != std::string::npos, "message: %s", msg.c_str());
-    ck_assert(read_file(dir + "/results.lcmlog") == old_log);
 }
 END_TEST
 
@@ -284,7 +300,19 @@ END_TEST
 // limits and the Level 1 start perturbation, the event size limits, the schema it reads.
 START_TEST(test_limits_table_is_the_programs) {
     const sil::ResultLimits& lim = sil::result_limits();
-    ck_assert_int_eq(lim.schema_version, 2);
+    ck_assert_int_eq(lim.schema_version, sil::kRunResultSchemaVersion);
+    // the older layouts' fingerprints: schema 2's is the first 8 bytes of tests/data/results-schema2.events'
+    // payload (28-byte header, channel "RUN_RESULT"), written by the schema 2 build
+    const std::string old2 = read_file(std::string(LIBDOCK_TEST_DATA_DIR) + "/results-schema2.events");
+    ck_assert_int_gt(old2.size(), 28 + 10 + 8);
+    std::uint64_t fp2 = 0;
+    for (std::size_t i = 0; i < 8; ++i)
+        fp2 = (fp2 << 8) | static_cast<unsigned char>(old2[28 + 10 + i]);
+    ck_assert(lim.schema2_fingerprint == fp2);
+    ck_assert(lim.schema1_fingerprint != lim.schema2_fingerprint);
+    // the attempts rule: the table's copy of the go-around row's default is libdock's, its bound libdock's cap
+    ck_assert_int_eq(lim.attempts_without_supervisor, 1);
+    ck_assert_int_eq(lim.supervisor_default_attempts, sil::supervisor_plan({}).max_attempts);
     ck_assert_int_eq(lim.max_channel_bytes, 256);
     ck_assert_int_eq(lim.max_data_bytes, 1 << 20);
     ck_assert(lim.level1_start_m == sil::start_perturbation::kPositionM);
@@ -296,6 +324,9 @@ START_TEST(test_limits_table_is_the_programs) {
         for (const auto& f : row["fields"])
             rows[f.get<std::string>()] = row;
     ck_assert(rows["dock_speed_mps"]["max"].get<double>() == sil::run_caps::kMaxDockSpeedMps);
+    ck_assert(rows["attempts"]["max"].get<int>() == DOCK_GO_AROUND_MAX_ATTEMPTS);
+    ck_assert(rows["attempts"]["min"].get<int>() == 1);
+    ck_assert(rows["thruster_effort_ns"]["min"].get<double>() == 0.0);
     ck_assert(rows["time_limit_s"]["max"].get<double>() == sil::run_caps::kMaxSimTimeS);
     ck_assert(rows["start_x_m"]["max"].get<double>() ==
               sil::run_caps::kMaxStartDistanceM + sil::start_perturbation::kPositionM);
@@ -308,6 +339,11 @@ START_TEST(test_limits_table_is_the_programs) {
     ck_assert_text(sil::check_result_fields(r), "");
     r.contact_steps = -1;
     ck_assert_text(sil::check_result_fields(r), "contact steps -1 is negative");
+    r.contact_steps = 0;
+    r.attempts = DOCK_GO_AROUND_MAX_ATTEMPTS;
+    ck_assert_text(sil::check_result_fields(r), "");
+    r.attempts = DOCK_GO_AROUND_MAX_ATTEMPTS + 1;
+    ck_assert_text(sil::check_result_fields(r), "attempts 10 is not 1..9");
 }
 END_TEST
 

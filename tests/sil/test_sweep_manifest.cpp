@@ -33,7 +33,7 @@ START_TEST(test_manifest_roundtrip) {
     ck_assert(back.start_heading_rad == 0.5);
     ck_assert(json.find("\"run_count\": 72") != std::string::npos);
     ck_assert(json.find("\"manifest_version\": 2,") != std::string::npos);
-    ck_assert(json.find("\"result_schema_version\": 2,") != std::string::npos);
+    ck_assert(json.find("\"result_schema_version\": 3,") != std::string::npos);
     ck_assert(json.find("\"station_estimate\": \"fixes\"") != std::string::npos);
     ck_assert(json.find("\"law_settings\": []") != std::string::npos);
     ck_assert(json.find("\"pgcc\",\n    \"touchdown\"") != std::string::npos);
@@ -88,7 +88,8 @@ START_TEST(test_manifest_roundtrip) {
                  {"\"station_estimate\": \"fixes\"", "\"station_estimate\": \"gps\""},
                  {"\"law_settings\": []", "\"law_settings\": [7]"},
                  {"\"law_settings\": []", "\"law_settings\": {}"},
-                 {"\"result_schema_version\": 2", "\"result_schema_version\": 1"},
+                 {"\"result_schema_version\": 3", "\"result_schema_version\": 1"},
+                 {"\"result_schema_version\": 3", "\"result_schema_version\": 2"},
                  {"\"x_m\": -40.0", "\"x_m\": -1e400"},
                  {"\"x_m\": -40.0", "\"x_m\": 0.0"}};
     for (const auto& e : edits) {

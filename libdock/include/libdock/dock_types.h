@@ -37,6 +37,8 @@ typedef enum {
 #define DOCK_FLAG_CURRENT_EXCEEDS_SPEED (1u << 4) /**< |current| >= docking speed: the law cannot hold the path */
 #define DOCK_FLAG_MODE_CHANGED          (1u << 5) /**< the law changed phase during this step */
 #define DOCK_FLAG_PAST_STATION          (1u << 6) /**< the vehicle is at or beyond the station centre (x >= 0) */
+#define DOCK_FLAG_GO_AROUND             (1u << 7) /**< go-around supervisor (go_around.h): it drives (stop, turn, outbound) */
+#define DOCK_FLAG_GO_AROUND_COMMITTED   (0x100u) /**< go-around supervisor: past its gate, the law drives to the end */
 
 /** Law phases, one enum for all laws so that a log shows the phase with one number. */
 typedef enum {
@@ -54,7 +56,10 @@ typedef enum {
     DOCK_MODE_SP_SLIDE_SRG = 32,      /**< sliding path: speed-regulated guidance, heading 0 */
     DOCK_MODE_AE_APPROACH = 60,       /**< ALOS entry: ALOS on the entry line, managed surge */
     DOCK_MODE_AE_INSIDE = 61,         /**< ALOS entry: the nose past the mouth plane (line and estimate frozen) */
-    DOCK_MODE_FUZZY_SECTION_BASE = 40 /**< fuzzy: 40 + k when section k (1..15) fires most */
+    DOCK_MODE_FUZZY_SECTION_BASE = 40, /**< fuzzy: 40 + k when section k (1..15) fires most */
+    DOCK_MODE_GA_STOP = 90,            /**< go-around supervisor (go_around.h): stopping, heading held */
+    DOCK_MODE_GA_TURN = 91,            /**< go-around supervisor: turning in place to point out along the axis */
+    DOCK_MODE_GA_OUTBOUND = 92         /**< go-around supervisor: out along the axis to the stand-off point */
 } dock_mode_t;
 
 /**

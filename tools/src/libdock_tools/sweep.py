@@ -15,7 +15,7 @@ import numpy as np
 
 from . import analysis, formats
 from .constants import METHOD_IDS, METHOD_NAMES, OUTCOME_CODES, OUTCOME_NAMES
-from .logio import LogError, LogWarning, read_results
+from .logio import RESULT_SCHEMA_VERSION, LogError, LogWarning, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
 
@@ -50,7 +50,6 @@ def _find_results(path):
 
 MANIFEST_FORMAT = "libdock-sweep-manifest"
 MANIFEST_VERSION = 2                 # the layout dock-sweep writes (docs/sweep.md, "Files")
-RESULT_SCHEMA_VERSION = 2
 # The size and nesting limits, the keys, types and ranges: formats/sweep_manifest.schema.json.
 MAX_MANIFEST_BYTES, MAX_MANIFEST_DEPTH = formats.manifest_limits()
 MAX_GRID_POINTS = 32767              # current_index is an int16 in run_result_t
@@ -86,7 +85,7 @@ def _is_int(v):
 def manifest_problem(m) -> str:
     """'' when a parsed manifest is one these tools can read, else the first rule broken, in the
     order dock-sweep reads it (sil::parse_manifest): the format name, manifest_version 2 (1 refused
-    by name), the schema (formats/sweep_manifest.schema.json: every key, type and range, the law
+    by name), result_schema_version 2 refused by name, the schema (formats/sweep_manifest.schema.json: every key, type and range, the law
     settings' methods), then the schema's x-libdock-rules: names and ids agree, the axes ascend,
     grid_size and run_count are their own request's. (dock-sweep also reads each law setting
     through libdock's parameter table, which the tools do not carry: docs/sweep.md.)"""
@@ -108,6 +107,10 @@ def manifest_problem(m) -> str:
                 "were recorded); these tools read version 2: re-run the sweep with this version")
     if version != MANIFEST_VERSION:
         return f"manifest_version {version} (these tools read {MANIFEST_VERSION})"
+    schema = m.get("result_schema_version")
+    if _is_int(schema) and schema == 2:
+        return ("result_schema_version 2 (written by an older dock-sweep, before the run result recorded its attempts "
+                f"and thruster effort); these tools read {RESULT_SCHEMA_VERSION}: re-run the sweep with this version")
     problem = formats.manifest_schema_problem(m)
     if problem:
         return problem
