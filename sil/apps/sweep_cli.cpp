@@ -42,6 +42,7 @@ struct Line {
     bool full = false, log_failures = false, force_new = false, quiet = false;
     std::vector<std::string> log_runs, sets;
     std::string pil, supervisor;
+    std::string kind, start_distance, start_distances, start_offsets, start_headings;  // the region studies
 };
 
 void build(CLI::App& app, Line* l) {
@@ -53,8 +54,9 @@ void build(CLI::App& app, Line* l) {
                                   " methods, 9x9 grid -0.4..0.4 step 0.1 m/s, 50 trials, start -300,0,0 (" +
                                   std::to_string(protocol_request().run_count()) + " runs)");
     std::vector<CLI::Option*> request;
-    request.push_back(
-        app.add_option("--trials", l->trials, "trials per (level, method, current)")->check(CLI::Range(1, 2147483647)));
+    request.push_back(app.add_option("--trials", l->trials,
+                                     "trials per (level, method, current); a region study: per start state (default 1)")
+                          ->check(CLI::Range(1, 2147483647)));
     request.push_back(
         app.add_option("--levels", l->levels, "benchmark levels, e.g. 1,2,3 (default 1,2,3)")->type_name("LIST"));
     request.push_back(app.add_option("--methods", l->methods,
@@ -69,6 +71,27 @@ void build(CLI::App& app, Line* l) {
     request.push_back(
         app.add_option("--start", l->start, "start pose in {D}: x [m], y [m], heading [deg] (default -300,0,0)")
             ->type_name("X,Y,HDG"));
+    request.push_back(app.add_option("--kind", l->kind,
+                                     "protocol (default), entrance-region (method hold, no law, from a start "
+                                     "--start-distance before the mouth) or region-of-attraction (the laws from "
+                                     "a grid of start states): docs/regions.md")
+                          ->type_name("KIND"));
+    request.push_back(app.add_option("--start-distance", l->start_distance,
+                                     "entrance-region: the nose's distance in front of the mouth plane "
+                                     "(x = -0.7 m) [m] (default 3)")
+                          ->type_name("M"));
+    request.push_back(app.add_option("--start-distances", l->start_distances,
+                                     "region-of-attraction: {B}'s distance behind the station centre, x = -d, "
+                                     "LO:HI:STEP or a list [m] (default 20:60:10)")
+                          ->type_name("SPEC"));
+    request.push_back(app.add_option("--start-offsets", l->start_offsets,
+                                     "region kinds: lateral offset y, LO:HI:STEP or a list [m] (the nose's in "
+                                     "entrance-region; default -1:1:0.1, region-of-attraction -10:10:2.5)")
+                          ->type_name("SPEC"));
+    request.push_back(app.add_option("--start-headings", l->start_headings,
+                                     "region kinds: start heading, LO:HI:STEP or a list [deg] (default -30:30:3, "
+                                     "region-of-attraction -45:45:15)")
+                          ->type_name("SPEC"));
     cli::add_law_options(app, &l->sets, &l->station_estimate);
     request.push_back(app.get_option("--set"));
     request.push_back(app.get_option("--station-estimate"));
@@ -123,13 +146,86 @@ RunFunction pil_run(const RunFunction& run, const PilEndpoint& pil) {
 
 // Options given with an empty value (--levels ""): refused by name, not read as the default.
 void refuse_empty_values(const CLI::App& app, const Line& l) {
-    const std::pair<const char*, const std::string*> values[] = {
-        {"--levels", &l.levels}, {"--methods", &l.methods}, {"--grid", &l.grid}, {"--grid-u", &l.grid_u},
-        {"--grid-v", &l.grid_v}, {"--start", &l.start},     {"--out", &l.out}};
+    const std::pair<const char*, const std::string*> values[] = {{"--levels", &l.levels},
+                                                                 {"--methods", &l.methods},
+                                                                 {"--grid", &l.grid},
+                                                                 {"--grid-u", &l.grid_u},
+                                                                 {"--grid-v", &l.grid_v},
+                                                                 {"--start", &l.start},
+                                                                 {"--out", &l.out},
+                                                                 {"--kind", &l.kind},
+                                                                 {"--start-distance", &l.start_distance},
+                                                                 {"--start-distances", &l.start_distances},
+                                                                 {"--start-offsets", &l.start_offsets},
+                                                                 {"--start-headings", &l.start_headings}};
     for (const auto& [name, value] : values) {
         if (app.count(name) > 0 && trim(*value).empty()) {
             throw cli::UsageError(std::string(name) + ": an empty value (leave the option out for its default)");
         }
+    }
+}
+
+// The region kinds (docs/regions.md): the kind, its start axes (defaults: set_region_defaults),
+// one trial per start state, the current (0, 0) and for entrance-region the method hold, unless
+// the line says otherwise; the protocol's start options are refused with a region kind and the
+// start axes without one.
+template <class Wrap> void region_of(const Line& l, SweepRequest* r, const Wrap& wrap) {
+    const std::string kind = trim(l.kind);
+    if (kind.empty() || kind == sweep_kind::kProtocol) {
+        for (const auto& [name, value] :
+             {std::pair<const char*, const std::string*>{"--start-distance", &l.start_distance},
+              {"--start-distances", &l.start_distances},
+              {"--start-offsets", &l.start_offsets},
+              {"--start-headings", &l.start_headings}}) {
+            if (!value->empty()) {
+                throw cli::UsageError(std::string(name) +
+                                      ": start axes belong to a region study (--kind entrance-region or "
+                                      "region-of-attraction)");
+            }
+        }
+        return;
+    }
+    if (kind != sweep_kind::kEntranceRegion && kind != sweep_kind::kRegionOfAttraction) {
+        throw cli::UsageError("--kind: unknown kind '" + printable(kind) +
+                              "' (valid: protocol, entrance-region, region-of-attraction)");
+    }
+    const bool entrance = kind == sweep_kind::kEntranceRegion;
+    if (!l.start.empty()) {
+        throw cli::UsageError("--start: a region study starts from its grid of start states (--start-distance" +
+                              std::string(entrance ? "" : "s") + ", --start-offsets, --start-headings), not one pose");
+    }
+    if (entrance && !l.start_distances.empty()) {
+        throw cli::UsageError("--start-distances: an entrance-region study has one distance (--start-distance M)");
+    }
+    if (!entrance && !l.start_distance.empty()) {
+        throw cli::UsageError("--start-distance: a region-of-attraction study takes a distance axis "
+                              "(--start-distances SPEC)");
+    }
+    if (entrance && !l.supervisor.empty()) {
+        throw cli::UsageError("--supervisor: an entrance-region study runs no law for the supervisor to wrap");
+    }
+    r->kind = kind;
+    set_region_defaults(r);
+    r->trials = 1;
+    r->currents_u_mps = r->currents_v_mps = {0.0};
+    if (entrance) r->method_ids = {kHoldMethodId};
+    if (!l.start_distance.empty()) {
+        wrap("--start-distance", [&] {
+            r->start_distances_m = parse_start_axis(l.start_distance, "start distance", 5000.0);
+            if (r->start_distances_m.size() != 1) throw std::invalid_argument("one distance [m], e.g. 3");
+        });
+    }
+    if (!l.start_distances.empty()) {
+        wrap("--start-distances",
+             [&] { r->start_distances_m = parse_start_axis(l.start_distances, "start distances", 5000.0); });
+    }
+    if (!l.start_offsets.empty()) {
+        wrap("--start-offsets",
+             [&] { r->start_offsets_m = parse_start_axis(l.start_offsets, "start offsets", 5000.0); });
+    }
+    if (!l.start_headings.empty()) {
+        wrap("--start-headings",
+             [&] { r->start_headings_deg = parse_start_axis(l.start_headings, "start headings", 180.0); });
     }
 }
 
@@ -139,9 +235,6 @@ SweepRequest request_of(const Line& l) {
     r.supervisor = l.supervisor;
     r.supervisor_settings = cli::resolve_supervisor_sets(l.sets, l.supervisor);
     if (l.full) return r;
-    if (l.trials == 0)
-        throw cli::UsageError("say how many trials (--trials N) or ask for the survey's protocol (--full)");
-    r.trials = l.trials;
     const auto wrap = [](const std::string& option, auto&& f) {
         try {
             f();
@@ -151,6 +244,10 @@ SweepRequest request_of(const Line& l) {
             throw cli::UsageError(option + ": " + e.what());
         }
     };
+    region_of(l, &r, wrap);
+    if (l.trials == 0 && !r.is_region())
+        throw cli::UsageError("say how many trials (--trials N) or ask for the survey's protocol (--full)");
+    if (l.trials != 0) r.trials = l.trials;
     if (!l.levels.empty()) {
         r.levels.clear();
         for (const std::string& s : split(l.levels, ',')) {
@@ -158,6 +255,9 @@ SweepRequest request_of(const Line& l) {
             if (!parse_int(s, 1, 3, &v)) throw cli::UsageError("--levels: '" + s + "' is not 1, 2 or 3");
             r.levels.push_back(static_cast<int>(v));
         }
+    }
+    if (!l.methods.empty() && trim(l.methods) == "all" && r.kind == sweep_kind::kEntranceRegion) {
+        throw cli::UsageError("--methods: an entrance-region study runs method hold only (no law)");
     }
     if (!l.methods.empty() && trim(l.methods) != "all") {
         r.method_ids.clear();

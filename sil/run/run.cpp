@@ -72,7 +72,7 @@ struct StartState {
 
 StartState start_state(const RunSpec& spec, uint64_t seed) {
     StartState s{spec.start_x_m, spec.start_y_m, spec.start_heading_rad};
-    if (spec.level == 1) {
+    if (spec.level == 1 && spec.perturb_start) {
         Rng rng(seed, stream::start_perturbation);
         s.x_m += rng.uniform(-start_perturbation::kPositionM, start_perturbation::kPositionM);
         s.y_m += rng.uniform(-start_perturbation::kPositionM, start_perturbation::kPositionM);
@@ -83,9 +83,18 @@ StartState start_state(const RunSpec& spec, uint64_t seed) {
 }
 
 // The nominal start (before the Level 1 perturbation of at most 0.5 m) must put the nose at least
-// 0.5 m in front of the mouth plane, so that every trial starts outside the funnel.
+// 0.5 m in front of the mouth plane, so that every trial starts outside the funnel. Without the
+// perturbation (the region studies) the nose itself, L/2 ahead of {B} along the heading.
 void check_start(const RunSpec& spec, const StationParams& station, const VehicleParams& vehicle) {
     const double nose_limit_x = station.mouth_x_m - 0.5;
+    if (!spec.perturb_start) {
+        if (spec.start_x_m + 0.5 * vehicle.length_m * std::cos(spec.start_heading_rad) > nose_limit_x + 1e-9) {
+            throw std::invalid_argument("RunSpec: the start must put the nose at least 0.5 m in front of the mouth "
+                                        "plane (nose x <= " +
+                                        std::to_string(nose_limit_x) + " m)");
+        }
+        return;
+    }
     if (spec.start_x_m + 0.5 * vehicle.length_m > nose_limit_x) {
         throw std::invalid_argument(
             "RunSpec: the start must put the nose at least 0.5 m in front of the mouth plane (x <= " +
@@ -118,6 +127,7 @@ GuidanceConfig guidance_config(const RunSpec& spec, double u_dock, const LowLeve
     g.pil = spec.pil;
     g.go_around = !spec.supervisor.empty();
     g.supervisor_settings = spec.supervisor_settings;
+    g.hold_heading_rad = wrap_pi(spec.start_heading_rad);  // hold: the start heading (as start_state wraps it)
     return g;
 }
 

@@ -14,7 +14,8 @@ namespace sil {
 
 /// Everything that defines a run. A scenario is data: dock-sim and dock-sweep build one of these.
 struct RunSpec {
-    int method_id = 0;                  ///< dock_method_t (libdock/include/libdock/dock_law.h), 1..method_count()
+    int method_id = 0;                  ///< dock_method_t (libdock/include/libdock/dock_law.h), 1..method_count(),
+                                        ///< or kHoldMethodId (no law: sil/vehicle/methods.hpp)
     int level = 1;                      ///< benchmark level 1, 2 or 3 (docs/conventions.md)
     double current_x_mps = 0.0;         ///< ocean current in {D}, x [m/s]
     double current_y_mps = 0.0;         ///< ocean current in {D}, y [m/s]
@@ -23,6 +24,8 @@ struct RunSpec {
     double start_x_m = -300.0;          ///< nominal start position in {D}, x [m]
     double start_y_m = 0.0;             ///< nominal start position in {D}, y [m]
     double start_heading_rad = 0.0;     ///< nominal start heading [rad]
+    bool perturb_start = true;          ///< Level 1: perturb the start by the trial's seeded draw; false in the
+                                        ///< region studies, whose grid is the sampling (docs/regions.md)
     double dock_speed_mps = 0.0;        ///< u_dock; 0 selects the level's default (1.0, 1.0, 0.3 m/s)
     double time_limit_s = 0.0;          ///< 0 selects the automatic limit (scales with distance / u_dock)
     std::string log_path;               ///< write a full LCM event log here; empty: no log

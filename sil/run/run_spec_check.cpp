@@ -7,23 +7,29 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/scenario.hpp"
-#include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/law_settings.hpp"
+#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 
 double run_time_limit_bound_s(const RunSpec& spec) {
     if (spec.time_limit_s > 0.0) return spec.time_limit_s;
     const double u_dock = spec.dock_speed_mps > 0.0 ? spec.dock_speed_mps : level_dock_speed_mps(spec.level);
-    const double p = spec.level == 1 ? start_perturbation::kPositionM : 0.0;
+    const double p = (spec.level == 1 && spec.perturb_start) ? start_perturbation::kPositionM : 0.0;
     const double distance = std::hypot(std::fabs(spec.start_x_m) + p, std::fabs(spec.start_y_m) + p);
     return spec_automatic_time_limit_s(spec, distance, u_dock);
 }
 
 void check_run_spec(const RunSpec& s) {
     const auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
-    if (s.method_id < 1 || s.method_id > method_count()) {
+    if ((s.method_id < 1 || s.method_id > method_count()) && s.method_id != kHoldMethodId) {
         bad("method id must be " + method_id_range() + " (got " + std::to_string(s.method_id) + ")");
+    }
+    if (s.method_id == kHoldMethodId) {
+        if (s.perturb_start) bad("hold runs in the entrance-region study only: its start is not perturbed");
+        if (s.pil.enabled() || !s.supervisor.empty() || s.wire.external_vehicle) {
+            bad("hold runs no law: not with --pil, a supervisor or an external vehicle");
+        }
     }
     if (s.level < 1 || s.level > 3) bad("level must be 1, 2 or 3 (got " + std::to_string(s.level) + ")");
     if (!(std::isfinite(s.current_x_mps) && std::isfinite(s.current_y_mps)) || std::fabs(s.current_x_mps) > 5.0 ||
@@ -40,7 +46,16 @@ void check_run_spec(const RunSpec& s) {
         bad("start position must be within 5 km of the station (|x|, |y| <= 5000 m; got " + format_number(s.start_x_m) +
             ", " + format_number(s.start_y_m) + ")");
     }
-    if (s.start_x_m > run_caps::kMaxStartXM) {
+    const double nose_x_m = s.start_x_m + 0.5 * run_caps::kVehicleLengthM * std::cos(s.start_heading_rad);
+    if (!s.perturb_start) {
+        if (nose_x_m > run_caps::kMaxUnperturbedNoseXM + 1e-9) {
+            bad("start " + format_number(s.start_x_m) + "," + format_number(s.start_y_m) +
+                " puts the nose at x = " + format_number(nose_x_m) +
+                " m, less than 0.5 m in front of the mouth plane (x = -0.7 m): the nose "
+                "must be at x <= " +
+                format_number(run_caps::kMaxUnperturbedNoseXM) + " m");
+        }
+    } else if (s.start_x_m > run_caps::kMaxStartXM) {
         bad("start x " + format_number(s.start_x_m) +
             " m puts the nose less than 0.5 m in front of the mouth plane "
             "(x = -0.7 m, nose 0.8 m ahead, Level 1 perturbation 0.5 m): x must be <= " +

@@ -29,6 +29,10 @@ constexpr double kVehicleLengthM = 1.6;
 /// run_one's rule: the nominal start puts the nose at least 0.5 m in front of the mouth plane, the
 /// Level 1 perturbation (up to 0.5 m) included: x_start <= -0.70 - 0.5 - 0.8 - 0.5 = -2.5 m.
 constexpr double kMaxStartXM = kMouthPlaneXM - 0.5 - 0.5 * kVehicleLengthM - 0.5;
+/// The nose's rule for a start without the Level 1 perturbation (RunSpec::perturb_start false, the
+/// region studies): the nose, L/2 ahead of {B} along the heading, at least 0.5 m in front of the
+/// mouth plane: x_start + 0.8 cos(heading) <= -0.70 - 0.5 = -1.2 m.
+constexpr double kMaxUnperturbedNoseXM = kMouthPlaneXM - 0.5;
 /// Largest realtime factor (simulated s per wall s) a paced run may ask for.
 constexpr double kMaxRealtimeFactor = 1e6;
 /// Longest connect or reply timeout of a split run [ms] (10 min).
@@ -40,8 +44,10 @@ constexpr int kMaxWireTimeoutMs = 600000;
 /// docking speed. Requires a spec that passed check_run_spec's other rules.
 double run_time_limit_bound_s(const RunSpec& spec);
 
-/// Checks a spec: method 1..method_count() (libdock's table of the laws), level 1..3, finite currents within +-5 m/s,
-/// current index -1 or 0..32767, trial >= 0, finite start within 5 km with x <= run_caps::kMaxStartXM, heading within
+/// Checks a spec: method 1..method_count() (libdock's table of the laws) or kHoldMethodId (without PIL,
+/// supervisor, external vehicle or Level 1 perturbation), level 1..3, finite currents within +-5 m/s,
+/// current index -1 or 0..32767, trial >= 0, finite start within 5 km with x <= run_caps::kMaxStartXM (unperturbed: the
+/// nose's x <= kMaxUnperturbedNoseXM), heading within
 /// +-180 deg, docking speed 0 (the level's) or kMinDockSpeedMps..kMaxDockSpeedMps, time limit 0
 /// (automatic) or > 0, and the resulting limit <= run_caps::kMaxSimTimeS; station estimate
 /// "fixes", "fixes-gated" or "filtered"; realtime factor 0 or up to 1e6; an external vehicle only

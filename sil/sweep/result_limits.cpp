@@ -208,7 +208,7 @@ std::string check_result_fields(const Result& r) {
     try {
         name = method_name(r.method_id);
     } catch (const std::invalid_argument&) {
-        return "method id " + std::to_string(r.method_id) + " is not " + method_id_range();
+        return "method id " + std::to_string(r.method_id) + " is not " + method_id_range() + " or 0 (hold)";
     }
     if (r.method != name)
         return "method name '" + printable(r.method) + "' is not that of method id " + std::to_string(r.method_id);
@@ -264,10 +264,11 @@ std::string check_result_against(const Result& r, const WorkList& work, std::siz
     }
     const SweepRequest& q = work.request();
     const bool l1 = r.level == 1;
-    const double dp = l1 ? lim.level1_start_m + lim.start_tolerance_m : lim.start_tolerance_m;
-    const double dh = l1 ? lim.level1_heading_rad + lim.heading_tolerance_rad : lim.heading_tolerance_rad;
-    if (!(std::fabs(r.start_x_m - q.start_x_m) <= dp && std::fabs(r.start_y_m - q.start_y_m) <= dp &&
-          std::fabs(wrap_pi(r.start_heading_rad - q.start_heading_rad)) <= dh)) {
+    const bool perturbed = l1 && !q.is_region();  // a region study's start is its start state's, exactly
+    const double dp = perturbed ? lim.level1_start_m + lim.start_tolerance_m : lim.start_tolerance_m;
+    const double dh = perturbed ? lim.level1_heading_rad + lim.heading_tolerance_rad : lim.heading_tolerance_rad;
+    if (!(std::fabs(r.start_x_m - w.start.x_m) <= dp && std::fabs(r.start_y_m - w.start.y_m) <= dp &&
+          std::fabs(wrap_pi(r.start_heading_rad - w.start.heading_rad)) <= dh)) {
         return "run " + to_string(key) + " started at " + format_number(r.start_x_m) + "," +
                format_number(r.start_y_m) + ", not at the manifest's start";
     }

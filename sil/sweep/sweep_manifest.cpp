@@ -24,6 +24,12 @@ namespace {
 using json = nlohmann::ordered_json;
 
 const char* const kManifestFormat = "libdock-sweep-manifest";
+// The region kinds' rules, as the manifest states them (the schema holds each as a const).
+const char* const kStartIndexRule = "start_index = (i_d * len(offsets_m) + i_o) * len(headings_deg) + i_h";
+const char* const kTrialRule = "trial = k * start_states + start_index (k: the trial of the start state)";
+const char* const kEntrancePoseRule =
+    "nose at (-0.7 - distance, offset), heading = headings_deg * pi / 180, {B} 0.8 m behind the nose";
+const char* const kAttractionPoseRule = "{B} at (-distance, offset), heading = headings_deg * pi / 180";
 constexpr double kAxisTolerance = 1e-9;  // currents compare equal within this [m/s]
 
 [[noreturn]] void fail(const std::string& why) { throw std::invalid_argument("manifest: " + why); }
@@ -111,6 +117,7 @@ std::string manifest_json(const SweepRequest& r) {
     j["manifest_version"] = kManifestVersion;
     j["result_schema_version"] = kResultSchemaVersion;
     j["software_version"] = SIL_SWEEP_VERSION;
+    if (r.is_region()) j["kind"] = r.kind;  // a protocol sweep's manifest keeps the layout of before
     j["levels"] = r.levels;
     j["methods"] = names;
     j["method_ids"] = r.method_ids;
@@ -119,10 +126,21 @@ std::string manifest_json(const SweepRequest& r) {
     j["current_index_rule"] = "current_index = i_u * len(currents_v_mps) + i_v";
     j["grid_size"] = r.grid_size();
     j["trials"] = r.trials;
-    j["start"] = {{"x_m", r.start_x_m},
-                  {"y_m", r.start_y_m},
-                  {"heading_rad", r.start_heading_rad},
-                  {"heading_deg", r.start_heading_rad * 180.0 / kPi}};
+    if (r.is_region()) {
+        j["start_grid"] = {
+            {"distances_m", r.start_distances_m},
+            {"offsets_m", r.start_offsets_m},
+            {"headings_deg", r.start_headings_deg},
+            {"start_states", r.start_state_count()},
+            {"start_index_rule", kStartIndexRule},
+            {"trial_rule", kTrialRule},
+            {"pose_rule", r.kind == sweep_kind::kEntranceRegion ? kEntrancePoseRule : kAttractionPoseRule}};
+    } else {
+        j["start"] = {{"x_m", r.start_x_m},
+                      {"y_m", r.start_y_m},
+                      {"heading_rad", r.start_heading_rad},
+                      {"heading_deg", r.start_heading_rad * 180.0 / kPi}};
+    }
     j["law_settings"] = settings_list(r);
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
@@ -220,10 +238,29 @@ SweepRequest parse_manifest(const std::string& text) {
              std::to_string(r.grid_size()) + ")");
     }
     r.trials = doc.at("trials").get<int>();
-    const json& start = doc.at("start");
-    r.start_x_m = start.at("x_m").get<double>();
-    r.start_y_m = start.at("y_m").get<double>();
-    r.start_heading_rad = start.at("heading_rad").get<double>();
+    if (doc.contains("kind")) {  // a region study (the schema: then start_grid and no start)
+        r.kind = doc.at("kind").get<std::string>();
+        const json& g = doc.at("start_grid");
+        r.start_distances_m = number_list(g, "distances_m");
+        r.start_offsets_m = number_list(g, "offsets_m");
+        r.start_headings_deg = number_list(g, "headings_deg");
+        for (const char* key : {"distances_m", "offsets_m", "headings_deg"}) {
+            const std::vector<double> axis = number_list(g, key);
+            for (std::size_t i = 1; i < axis.size(); ++i) {
+                if (!(axis[i] - axis[i - 1] >= kAxisTolerance))
+                    fail(std::string("\"start_grid\".\"") + key + "\" does not ascend");
+            }
+        }
+        if (g.at("start_states").get<unsigned long long>() != r.start_state_count()) {
+            fail("start_grid.start_states " + g.at("start_states").dump() + " does not match its own axes (" +
+                 std::to_string(r.start_state_count()) + ")");
+        }
+    } else {
+        const json& start = doc.at("start");
+        r.start_x_m = start.at("x_m").get<double>();
+        r.start_y_m = start.at("y_m").get<double>();
+        r.start_heading_rad = start.at("heading_rad").get<double>();
+    }
     r.station_estimate = doc.at("station_estimate").get<std::string>();
     // "guidance" came after the first version-2 manifests: absent means the host library
     r.guidance = doc.contains("guidance") ? doc.at("guidance").get<std::string>() : std::string("host");
@@ -282,6 +319,19 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         }
         return true;
     };
+    if (a.kind != b.kind) d.push_back("kind: manifest " + a.kind + ", request " + b.kind);
+    if (!axes_equal(a.start_distances_m, b.start_distances_m)) {
+        d.push_back("start distances: manifest " + list_text(a.start_distances_m) + ", request " +
+                    list_text(b.start_distances_m));
+    }
+    if (!axes_equal(a.start_offsets_m, b.start_offsets_m)) {
+        d.push_back("start offsets: manifest " + list_text(a.start_offsets_m) + ", request " +
+                    list_text(b.start_offsets_m));
+    }
+    if (!axes_equal(a.start_headings_deg, b.start_headings_deg)) {
+        d.push_back("start headings [deg]: manifest " + list_text(a.start_headings_deg) + ", request " +
+                    list_text(b.start_headings_deg));
+    }
     if (a.levels != b.levels)
         d.push_back("levels: manifest " + list_text(a.levels) + ", request " + list_text(b.levels));
     if (a.method_ids != b.method_ids) {

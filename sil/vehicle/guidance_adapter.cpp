@@ -63,6 +63,20 @@ pil::StepInput pil_input_of(const dock_input_t& in) {
     return p;
 }
 
+// The method without a law: a finite heading and speed, and nothing a law would take.
+void check_hold(const GuidanceConfig& c) {
+    if (!(std::isfinite(c.hold_heading_rad) && std::fabs(c.hold_heading_rad) <= 4.0)) {
+        throw std::invalid_argument("guidance: hold needs a finite heading within +-pi");
+    }
+    if (!(std::isfinite(c.dock_speed_mps) && c.dock_speed_mps > 0.0)) {
+        throw std::invalid_argument("guidance: dock_speed_mps must be finite and > 0");
+    }
+    if (c.pil.enabled()) throw std::invalid_argument("guidance: hold runs no law, so none runs on the PIL firmware");
+    if (c.go_around || !c.supervisor_settings.empty()) {
+        throw std::invalid_argument("guidance: hold runs no law for the go-around supervisor to wrap");
+    }
+}
+
 }  // namespace
 
 struct GuidanceAdapter::Impl {
@@ -93,6 +107,10 @@ struct GuidanceAdapter::Impl {
 
 GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl) {
     impl_->config = config;
+    if (config.method_id == kHoldMethodId) {
+        check_hold(config);  // no law to build
+        return;
+    }
     if (config.method_id < DOCK_METHOD_FIRST || config.method_id > DOCK_METHOD_LAST) {
         throw std::invalid_argument("guidance: unknown method id " + std::to_string(config.method_id) +
                                     " (valid: " + method_id_range() + ")");
@@ -158,6 +176,7 @@ const GuidanceConfig& GuidanceAdapter::config() const { return impl_->config; }
 int GuidanceAdapter::attempts() const { return impl_->attempts; }
 
 void GuidanceAdapter::reset() {
+    if (impl_->config.method_id == kHoldMethodId) return;  // no law, nothing to reset
     (void)dock_law_reset(&impl_->state);
     if (impl_->config.go_around) (void)dock_go_around_reset(&impl_->ga_state);
     impl_->last_mode = DOCK_MODE_UNINIT;
@@ -172,6 +191,15 @@ void GuidanceAdapter::reset() {
 }
 
 dock::guidance_ref_t GuidanceAdapter::step(const dock::nav_estimate_t& nav) {
+    if (impl_->config.method_id == kHoldMethodId) {  // no law: the constant references
+        dock::guidance_ref_t ref{};
+        ref.utime = nav.utime;
+        ref.method = static_cast<int8_t>(kHoldMethodId);
+        ref.heading_ref_rad = impl_->config.hold_heading_rad;
+        ref.surge_ref_mps = impl_->config.dock_speed_mps;
+        ref.dock_speed_mps = impl_->config.dock_speed_mps;
+        return ref;
+    }
     const dock_input_t in = to_dock_input(nav, impl_->config.dock_speed_mps);
     dock_output_t out{};
     dock_status_t st = DOCK_OK;

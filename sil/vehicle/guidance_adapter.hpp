@@ -6,7 +6,9 @@
 // With a PIL endpoint the step runs on the firmware instead (docs/pil.md): the same params, sent
 // row by row from libdock's descriptor table, and the same dock_input_t, over sil::PilLink.
 // With the go-around supervisor (libdock/go_around.h, docs/go-around.md) the law's step goes
-// through dock_go_around_step, which wraps the law through the dispatcher.
+// through dock_go_around_step, which wraps the law through the dispatcher. The method "hold"
+// (kHoldMethodId, docs/regions.md) runs no law: every step returns the configured heading and
+// u_dock as references, mode 0, status DOCK_OK.
 #pragma once
 
 #include <memory>
@@ -23,7 +25,7 @@
 namespace sil {
 
 struct GuidanceConfig {
-    int method_id = 0;                  ///< dock_method_t 1..method_count()
+    int method_id = 0;                  ///< dock_method_t 1..method_count(), or kHoldMethodId (no law, below)
     double dt_s = 0.1;                  ///< guidance period (10 Hz) [s]
     double dock_speed_mps = 1.0;        ///< u_dock given to the law every step [m/s], > 0
     double yaw_rate_max_radps = 0.2;    ///< r_max of the low-level controller, given to the touchdown law [rad/s]
@@ -32,6 +34,9 @@ struct GuidanceConfig {
     PilEndpoint pil;                    ///< processor-in-the-loop: when pil.enabled(), the law runs on the firmware
     bool go_around = false;             ///< wrap the law in the go-around supervisor
     std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
+    /// kHoldMethodId: the constant heading reference [rad] (the run's start heading); with it the
+    /// surge reference is dock_speed_mps and no law runs (no PIL, no supervisor, no law settings).
+    double hold_heading_rad = 0.0;
 };
 
 /// A processor-in-the-loop failure during a step; what() names it in one line. link(): the link

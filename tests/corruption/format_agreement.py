@@ -166,6 +166,12 @@ class Agreement:
             "run_count": [17, 15, 0, -1, 16.0, "16", 2000001, None],
             "results_log": ["other.lcmlog", 1], "results_channel": ["RUN_RESULTS"],
             "event_timestamp": ["a time"],
+            # a protocol manifest given a region study's keys (docs/regions.md): refused, each alone
+            "kind": ["entrance-region", "region-of-attraction", "protocol", "Entrance-region", 1, None],
+            "start_grid": [{}, {"distances_m": [3.0], "offsets_m": [0.0], "headings_deg": [0.0], "start_states": 1,
+                                "start_index_rule": "start_index = (i_d * len(offsets_m) + i_o) * len(headings_deg) + i_h",
+                                "trial_rule": "trial = k * start_states + start_index (k: the trial of the start state)",
+                                "pose_rule": "{B} at (-distance, offset), heading = headings_deg * pi / 180"}, 3],
         }
         for k, values in bad.items():
             if k not in schema["properties"]:
@@ -187,6 +193,39 @@ class Agreement:
         M("supervisor-without-settings", self.edit(supervisor="go-around"), want="refuse")
         M("settings-without-supervisor", self.edit(supervisor_settings=[]), want="refuse")
         M("supervisor-pil", self.edit(supervisor="go-around", supervisor_settings=[], guidance="pil"), want="refuse")
+        # the region studies (docs/regions.md): a protocol manifest made a region study's, then broken
+        b = json.loads(self.base_text)
+        per = len(b["levels"]) * b["grid_size"] * b["trials"]
+        grid = {"distances_m": [3.0], "offsets_m": [-0.5, 0.5], "headings_deg": [0.0], "start_states": 2,
+                "start_index_rule": "start_index = (i_d * len(offsets_m) + i_o) * len(headings_deg) + i_h",
+                "trial_rule": "trial = k * start_states + start_index (k: the trial of the start state)",
+                "pose_rule": "nose at (-0.7 - distance, offset), heading = headings_deg * pi / 180, {B} 0.8 m behind "
+                             "the nose"}
+        roa = dict(grid, distances_m=[20.0, 40.0], start_states=4,
+                   pose_rule="{B} at (-distance, offset), heading = headings_deg * pi / 180")
+        ent = dict(start=DROP, kind="entrance-region", methods=["hold"], method_ids=[0], start_grid=grid,
+                   law_settings=[], run_count=per * 2)
+        att = dict(start=DROP, kind="region-of-attraction", methods=["pgcc"], method_ids=[2], start_grid=roa,
+                   law_settings=[], run_count=per * 4)
+        M("accept-entrance-region", self.edit(**ent), want="accept")
+        M("accept-region-of-attraction", self.edit(**att), want="accept")
+        for name, kw in {"region-start-states": dict(ent, start_grid=dict(grid, start_states=3)),
+                         "region-axis-descends": dict(ent, start_grid=dict(grid, offsets_m=[0.5, -0.5])),
+                         "region-run-count": dict(ent, run_count=per),
+                         "region-with-start": dict(ent, start={"x_m": -40.0, "y_m": 0.0, "heading_rad": 0.0}),
+                         "region-without-grid": dict(ent, start_grid=DROP),
+                         "region-trial-rule": dict(ent, start_grid=dict(grid, trial_rule="trial = start_index")),
+                         "region-heading-181": dict(ent, start_grid=dict(grid, headings_deg=[181.0])),
+                         "entrance-with-a-law": dict(ent, methods=["pgcc"], method_ids=[2]),
+                         "entrance-two-distances": dict(ent, start_grid=dict(grid, distances_m=[3.0, 4.0],
+                                                                             start_states=4), run_count=per * 4),
+                         "entrance-distance-0.4": dict(ent, start_grid=dict(grid, distances_m=[0.4])),
+                         "entrance-supervisor": dict(ent, supervisor="go-around", supervisor_settings=[]),
+                         "attraction-with-hold": dict(att, methods=["hold"], method_ids=[0]),
+                         "attraction-distance-2": dict(att, start_grid=dict(roa, distances_m=[2.0, 40.0])),
+                         "protocol-with-hold": dict(methods=["hold"], method_ids=[0], law_settings=[]),
+                         "protocol-with-grid": dict(start_grid=grid)}.items():
+            M(name, self.edit(**kw), want="refuse")
         # accepted edits: the manifest alone cannot tell them from the original (issue 18, item 12:
         # dock-sweep refuses a resume of them by its command line; the tools note what the results
         # cannot confirm: libdock_tools.sweep.unconfirmed_claims)

@@ -31,8 +31,10 @@ def test_the_package_holds_the_definition_itself(name):
 
 def test_the_schemas_lists_are_the_tools_lists():
     s = formats.manifest_schema()
-    assert s["properties"]["methods"]["items"]["enum"] == [constants.METHOD_NAMES[i] for i in sorted(constants.METHOD_NAMES)]
+    assert s["properties"]["methods"]["items"]["enum"] == ([constants.METHOD_NAMES[i] for i in sorted(constants.METHOD_NAMES)]
+                                                           + [constants.HOLD_METHOD_NAME])
     assert s["properties"]["method_ids"]["items"]["maximum"] == len(constants.METHOD_NAMES)
+    assert s["properties"]["method_ids"]["items"]["minimum"] == constants.HOLD_METHOD_ID
     settings_rules = [r for r in s["allOf"] if r["description"].startswith('"law_settings"')]
     assert [r["description"].split(" of ")[1].split(",")[0] for r in settings_rules] == list(constants.METHOD_IDS)
     # the law settings' pattern names every method of the table, then the bench's tables

@@ -69,12 +69,47 @@ START_TEST(test_names) {
 }
 END_TEST
 
+// hold (docs/regions.md): no law; the configured heading and u_dock every step, mode 0, status 0;
+// nothing a law would take (PIL, the supervisor) and no non-finite heading.
+START_TEST(test_hold) {
+    sil::GuidanceConfig c;
+    c.method_id = sil::kHoldMethodId;
+    c.dock_speed_mps = 0.3;
+    c.hold_heading_rad = -0.25;
+    sil::GuidanceAdapter a(c);
+    dock::nav_estimate_t nav{};
+    for (int k = 0; k < 3; ++k) {
+        nav.utime = 100000 * k;
+        nav.x_m = -4.0 + 0.1 * k;  // whatever the estimate says, the references do not move
+        nav.y_m = 2.0 * k;
+        nav.heading_rad = 1.0;
+        const dock::guidance_ref_t r = a.step(nav);
+        ck_assert_int_eq(r.method, 0);
+        ck_assert(r.heading_ref_rad == -0.25);
+        ck_assert(r.surge_ref_mps == 0.3);
+        ck_assert_int_eq(r.mode, 0);
+        ck_assert_int_eq(r.status, 0);
+        ck_assert_int_eq(r.utime, nav.utime);
+    }
+    ck_assert_int_eq(a.attempts(), 1);
+    sil::GuidanceConfig b = c;
+    b.hold_heading_rad = NAN;
+    ck_assert(throws_invalid(b));
+    b = c;
+    b.go_around = true;
+    ck_assert(throws_invalid(b));
+    b = c;
+    b.pil.firmware_path = "/nonexistent.elf";
+    ck_assert(throws_invalid(b));  // refused before any QEMU is started
+}
+END_TEST
+
 START_TEST(test_bad_config) {
     sil::GuidanceConfig c;
     c.method_id = 3;
     ck_assert(!throws_invalid(c));
     sil::GuidanceConfig b = c;
-    b.method_id = 0;
+    b.method_id = -1;
     ck_assert(throws_invalid(b));
     b = c;
     b.method_id = sil::method_count() + 1;
@@ -164,6 +199,7 @@ int main() {
     TCase* tc = tcase_create("adapter");
     tcase_add_test(tc, test_names);
     tcase_add_test(tc, test_bad_config);
+    tcase_add_test(tc, test_hold);
     tcase_add_test(tc, test_touchdown_gets_r_max);
     tcase_add_test(tc, test_pure_pursuit_path);
     tcase_add_test(tc, test_rejected_input);

@@ -375,8 +375,12 @@ START_TEST(test_schema_is_the_programs) {
     for (int id = 1; id <= sil::method_count(); ++id)
         ck_assert_text(p["methods"]["items"]["enum"][static_cast<std::size_t>(id - 1)].get<std::string>(),
                        sil::method_name(id));
-    ck_assert_int_eq(p["methods"]["items"]["enum"].size(), sil::method_count());
+    // then the bench's method without a law, id 0 (docs/regions.md)
+    ck_assert_int_eq(p["methods"]["items"]["enum"].size(), sil::method_count() + 1);
+    ck_assert_text(p["methods"]["items"]["enum"][static_cast<std::size_t>(sil::method_count())].get<std::string>(),
+                   sil::method_name(sil::kHoldMethodId));
     ck_assert_int_eq(p["method_ids"]["items"]["maximum"].get<int>(), sil::method_count());
+    ck_assert_int_eq(p["method_ids"]["items"]["minimum"].get<int>(), sil::kHoldMethodId);
     const nlohmann::json& start = p["start"]["properties"];
     ck_assert(start["x_m"]["maximum"].get<double>() == sil::run_caps::kMaxStartXM);
     ck_assert(start["x_m"]["minimum"].get<double>() == -sil::run_caps::kMaxStartDistanceM);

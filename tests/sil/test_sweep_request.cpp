@@ -25,7 +25,10 @@ START_TEST(test_method_names) {
         ck_assert_str_eq(name.c_str(), names[id - 1]);
         ck_assert_int_eq(sil::method_id(names[id - 1]), id);
     }
-    for (int bad : {0, sil::method_count() + 1, -1}) {
+    // the bench's hold (no law, docs/regions.md) is id 0, outside libdock's table
+    ck_assert_str_eq(sil::method_name(0).c_str(), "hold");
+    ck_assert_int_eq(sil::method_id("hold"), 0);
+    for (int bad : {sil::method_count() + 1, -1}) {
         bool threw = false;
         try {
             sil::method_name(bad);

@@ -42,6 +42,11 @@ METHOD_NAMES = {
 }
 METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 METHOD_ID_MAX = max(METHOD_NAMES)
+# the bench's method without a law (sil::kHoldMethodId, docs/regions.md): not a row of libdock's
+# table, not scored; only an entrance-region study runs it
+HOLD_METHOD_ID = 0
+HOLD_METHOD_NAME = "hold"
+RUN_METHOD_NAMES = {HOLD_METHOD_ID: HOLD_METHOD_NAME, **METHOD_NAMES}  # what a run result may name
 # the seven of survey Section III, in its order (a fact of the specification, not of libdock's table)
 SURVEY_METHODS = ("pure-pursuit", "pgcc", "cross-track", "fuzzy", "touchdown", "sideslip", "sliding-path")
 
@@ -85,7 +90,7 @@ def mode_name(mode: int) -> str:
 
 
 def method_name(method_id: int) -> str:
-    return METHOD_NAMES.get(int(method_id), f"method-{int(method_id)}")
+    return RUN_METHOD_NAMES.get(int(method_id), f"method-{int(method_id)}")
 
 
 def method_origin(method_id: int) -> str:

@@ -43,7 +43,7 @@ import numpy as np
 
 from ._lcm import dock as _dock
 from . import formats
-from .constants import METHOD_NAMES, OUTCOME_NAMES
+from .constants import METHOD_NAMES, OUTCOME_NAMES, RUN_METHOD_NAMES
 
 SYNC_WORD = 0xEDA1DA01
 SYNC_BYTES = struct.pack(">I", SYNC_WORD)
@@ -316,7 +316,7 @@ _RR_TYPES = dict(zip(_RR.__slots__, _RR.__typenames__))
 _RR_DOUBLES = [n for n, t in _RR_TYPES.items() if t == "double"]
 _RR_STRINGS = [n for n, t in _RR_TYPES.items() if t == "string"]
 _RR_EMPTY_LEN = len(_RR().encode())  # encoded size with every string empty
-_METHOD_NAMES = METHOD_NAMES  # libdock's table (constants.py, checked against dock_law.h by a test)
+_METHOD_NAMES = RUN_METHOD_NAMES  # libdock's table (constants.py, checked against dock_law.h by a test) and hold
 _OUTCOME_NAMES = tuple(OUTCOME_NAMES[k] for k in sorted(OUTCOME_NAMES))  # sil/outcome.hpp, checked by a test
 
 
@@ -382,7 +382,7 @@ def check_result_fields(r) -> str:
         return problem
     name = _METHOD_NAMES.get(r.method_id)
     if name is None:
-        return f"method id {r.method_id} is not 1..{len(_METHOD_NAMES)}"
+        return f"method id {r.method_id} is not 1..{len(METHOD_NAMES)} or 0 (hold)"
     if r.method != name:
         return f"method name '{printable(r.method)}' is not that of method id {r.method_id}"
     if not 0 <= r.outcome < len(_OUTCOME_NAMES):
@@ -462,23 +462,59 @@ def printable(text) -> str:
     return "".join(chr(b) if 0x20 <= b < 0x7F else f"\\x{b:02x}" for b in raw)
 
 
+MOUTH_PLANE_X_M = -0.70   # sil::run_caps::kMouthPlaneXM: the start rule's mouth plane in {D}
+NOSE_AHEAD_M = 0.8        # L/2 of sil::run_caps::kVehicleLengthM: the nose ahead of {B}
+
+
+def start_state_count(manifest) -> int:
+    """Start states per (level, method, current) of a checked manifest: 1 for a protocol sweep."""
+    g = manifest.get("start_grid") if "kind" in manifest else None
+    return 1 if g is None else len(g["distances_m"]) * len(g["offsets_m"]) * len(g["headings_deg"])
+
+
+def region_start_axes(manifest, start_index):
+    """(distance [m], offset [m], heading [deg]) of a region study's start state
+    (start_index = (i_d * n_o + i_o) * n_h + i_h, sil::region_start_pose)."""
+    g = manifest["start_grid"]
+    no, nh = len(g["offsets_m"]), len(g["headings_deg"])
+    return (g["distances_m"][start_index // (no * nh)], g["offsets_m"][(start_index // nh) % no],
+            g["headings_deg"][start_index % nh])
+
+
+def region_start_pose(manifest, start_index):
+    """{B}'s start (x [m], y [m], heading [rad]) of a region study's start state, as dock-sweep
+    computes it (sil::region_start_pose): entrance-region: the nose at (-0.70 - d, y), {B} 0.8 m
+    behind it along the heading; region-of-attraction: {B} at (-d, y)."""
+    d, y, h_deg = region_start_axes(manifest, start_index)
+    h = h_deg * math.pi / 180.0
+    if manifest["kind"] == "entrance-region":
+        return MOUTH_PLANE_X_M - d - NOSE_AHEAD_M * math.cos(h), y - NOSE_AHEAD_M * math.sin(h), h
+    return -d, y, h
+
+
 def check_result_against(r, manifest) -> str:
     """The checks against a sweep's manifest (a dict from sweep.load_manifest, version 2), with the
     table's tolerances: sil::check_result_against. '' when it passes, else the reason."""
     key = f"{r.level}:{_METHOD_NAMES.get(r.method_id, r.method_id)}:{r.current_index}:{r.trial}"
     u, v = manifest["currents_u_mps"], manifest["currents_v_mps"]
+    starts = start_state_count(manifest)
     if (r.level not in manifest["levels"] or r.method_id not in manifest["method_ids"]
-            or not 0 <= r.current_index < len(u) * len(v) or not 0 <= r.trial < manifest["trials"]):
+            or not 0 <= r.current_index < len(u) * len(v) or not 0 <= r.trial < manifest["trials"] * starts):
         return f"run {key} is not part of this sweep"
     cu, cv = u[r.current_index // len(v)], v[r.current_index % len(v)]
     tol = _AGAINST["current_tolerance_mps"]
     if not (abs(cu - r.current_x_mps) <= tol and abs(cv - r.current_y_mps) <= tol):
         return (f"run {key} has current {format_number(r.current_x_mps)},{format_number(r.current_y_mps)}, not the "
                 f"grid's {format_number(cu)},{format_number(cv)}")
-    st = manifest["start"]
-    dp = LEVEL1_START_M + _AGAINST["start_tolerance_m"] if r.level == 1 else _AGAINST["start_tolerance_m"]
-    dh = (LEVEL1_HEADING_RAD + _AGAINST["heading_tolerance_rad"] if r.level == 1
-          else _AGAINST["heading_tolerance_rad"])
+    if "kind" in manifest:  # a region study: the start state's pose, not perturbed
+        x, y, h = region_start_pose(manifest, r.trial % starts)
+        st = {"x_m": x, "y_m": y, "heading_rad": h}
+        dp, dh = _AGAINST["start_tolerance_m"], _AGAINST["heading_tolerance_rad"]
+    else:
+        st = manifest["start"]
+        dp = LEVEL1_START_M + _AGAINST["start_tolerance_m"] if r.level == 1 else _AGAINST["start_tolerance_m"]
+        dh = (LEVEL1_HEADING_RAD + _AGAINST["heading_tolerance_rad"] if r.level == 1
+              else _AGAINST["heading_tolerance_rad"])
     if not (abs(r.start_x_m - st["x_m"]) <= dp and abs(r.start_y_m - st["y_m"]) <= dp
             and abs(_wrap_pi(r.start_heading_rad - st["heading_rad"])) <= dh):
         return (f"run {key} started at {format_number(r.start_x_m)},{format_number(r.start_y_m)}, not at the "

@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import analysis, formats
-from .constants import METHOD_IDS, METHOD_NAMES, OUTCOME_CODES, OUTCOME_NAMES
-from .logio import RESULT_SCHEMA_VERSION, LogError, LogWarning, read_results
+from .constants import HOLD_METHOD_ID, METHOD_IDS, METHOD_NAMES, OUTCOME_CODES, OUTCOME_NAMES, RUN_METHOD_NAMES
+from .logio import RESULT_SCHEMA_VERSION, LogError, LogWarning, format_number, read_results
 
 GRID_DECIMALS = 6  # currents are matched to grid values after rounding to 1e-6 m/s
 
@@ -115,20 +115,59 @@ def manifest_problem(m) -> str:
     if problem:
         return problem
     ids, names = m["method_ids"], m["methods"]
-    if len(names) != len(ids) or any(METHOD_NAMES[i] != n for i, n in zip(ids, names)):
+    if len(names) != len(ids) or any(RUN_METHOD_NAMES[i] != n for i, n in zip(ids, names)):
         return '"methods" and "method_ids" disagree'
     for key in ("currents_u_mps", "currents_v_mps"):
         axis = m[key]
         if any(not b - a >= AXIS_TOLERANCE_MPS for a, b in zip(axis, axis[1:])):
             return f'"{key}" does not ascend'
+    starts = 1
+    if "kind" in m:  # a region study (docs/regions.md)
+        g = m["start_grid"]
+        for key in ("distances_m", "offsets_m", "headings_deg"):
+            axis = g[key]
+            if any(not b - a >= AXIS_TOLERANCE_MPS for a, b in zip(axis, axis[1:])):
+                return f'"start_grid"."{key}" does not ascend'
+        starts = len(g["distances_m"]) * len(g["offsets_m"]) * len(g["headings_deg"])
+        if g["start_states"] != starts:
+            return f"start_grid.start_states {g['start_states']} does not match its own axes ({starts})"
     grid = len(m["currents_u_mps"]) * len(m["currents_v_mps"])
     if grid > MAX_GRID_POINTS:
         return f"the current grid has more than {MAX_GRID_POINTS} points"
     if "grid_size" in m and m["grid_size"] != grid:
         return f"grid_size {m['grid_size']} does not match its own axes ({grid})"
-    count = len(m["levels"]) * len(ids) * grid * m["trials"]
+    count = len(m["levels"]) * len(ids) * grid * starts * m["trials"]
     if m["run_count"] != count:
         return f"run_count {m['run_count']} does not match its own request ({count})"
+    return _kind_problem(m, starts)
+
+
+def _kind_problem(m, starts) -> str:
+    """The region kinds' rules (sil::validate_request's validate_kind, as the manifest reader
+    reports them: 'the request it describes is invalid: ...')."""
+    bad = "the request it describes is invalid: "
+    ids = m["method_ids"]
+    if "kind" not in m:
+        if HOLD_METHOD_ID in ids:
+            return bad + "method hold runs in an entrance-region study only"
+        return ""
+    entrance = m["kind"] == "entrance-region"
+    for d in m["start_grid"]["distances_m"]:  # the schema's 0.5 m is the entrance's nose rule; {B} needs 2.5 m
+        if not entrance and not d >= 2.5 - 1e-12:
+            return bad + f"start distances value {format_number(d)} is not within 2.5..5000"
+    if entrance and len(m["start_grid"]["distances_m"]) != 1:
+        return bad + f"an entrance-region study has one start distance (got {len(m['start_grid']['distances_m'])})"
+    if starts * m["trials"] > 2147483647:
+        return bad + "the start grid has too many states (at most 1000000)"
+    for i in ids:
+        if entrance and i != HOLD_METHOD_ID:
+            return bad + f"an entrance-region study runs method hold only (no law); got {RUN_METHOD_NAMES[i]}"
+        if not entrance and i == HOLD_METHOD_ID:
+            return bad + "method hold runs in an entrance-region study only"
+    if entrance and "supervisor" in m:
+        return bad + "an entrance-region study runs no law for the go-around supervisor to wrap"
+    if entrance and m.get("guidance") == "pil":
+        return bad + "an entrance-region study runs no law on --pil"
     return ""
 
 
