@@ -65,3 +65,16 @@ set_tests_properties(sil.format_agreement PROPERTIES LABELS "sil;corruption" TIM
 sil_add_check_test(test_sweep_kinds "${CMAKE_CURRENT_LIST_DIR}/test_sweep_kinds.cpp")
 target_link_libraries(test_sweep_kinds PRIVATE sil_cli)
 target_include_directories(test_sweep_kinds PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
+
+# test_sweep_regions: the region studies (docs/regions.md): work lists, poses by hand, manifest,
+# resume refused across axes, bad requests (fake runs), and the method hold run for real.
+sil_add_check_test(test_sweep_regions "${CMAKE_CURRENT_LIST_DIR}/test_sweep_regions.cpp")
+target_link_libraries(test_sweep_regions PRIVATE sil_cli)
+target_include_directories(test_sweep_regions PRIVATE "${CMAKE_CURRENT_LIST_DIR}")
+# A region study killed and resumed, refused across axes and kinds, one run replayed from its
+# identity, bad lines (the real dock-sweep).
+add_test(NAME sil.region_sweep_resume
+  COMMAND bash "${CMAKE_CURRENT_LIST_DIR}/region_sweep_resume.sh" "$<TARGET_FILE:dock-sweep>"
+          "${CMAKE_CURRENT_BINARY_DIR}/region_sweep_resume" "${LIBDOCK_PYTHON}" "${LIBDOCK_LCMTYPES_PYTHON_DIR}"
+          --throttle-ms 300)
+set_tests_properties(sil.region_sweep_resume PROPERTIES LABELS "sil" TIMEOUT 300)
