@@ -99,13 +99,19 @@ def cmd_definitions(args):
 
 
 def cmd_report(args):
-    from . import report, sensitivity
+    from . import regions, report, sensitivity
     if sensitivity.is_study(args.sweep_dir):  # a sensitivity study: its tables and figures
         path = sensitivity.write_report(args.sweep_dir, _out(args, "report"), args.reading)
         print(f"report: {os.path.abspath(path)}")
         return 0
+    if regions.is_region_study(args.sweep_dir):  # a region study: its section (and the others asked for)
+        path = regions.write_report([args.sweep_dir] + list(args.regions or []), _out(args, "report"),
+                                    args.go_around)
+        print(f"report: {os.path.abspath(path)}")
+        return 0
     sw, s = _summary(args)
-    path = report.write_report(sw, s, _out(args, "report"), _all_readings(sw, s))
+    path = report.write_report(sw, s, _out(args, "report"), _all_readings(sw, s), args.regions or (),
+                               args.go_around)
     print(f"report: {os.path.abspath(path)}")
     return 0
 
@@ -117,6 +123,11 @@ def cmd_inspect(args):
         print(line)
     print(f"figure: {os.path.abspath(png)}")
     return 0
+
+
+def cmd_regions(args):
+    from . import regions
+    return regions.main_regions(args)
 
 
 def cmd_go_around(args):
@@ -298,8 +309,20 @@ def build_parser():
               "output directory (default <sweep-dir>/tables)")
     sweep_cmd("plots", cmd_plots, "write the figures (g map, score summary, g_bar maps per method and level)",
               "output directory (default <sweep-dir>/plots)")
-    sweep_cmd("report", cmd_report, "write an offline HTML report with tables, figures and definitions",
-              "output directory (default <sweep-dir>/report)")
+    sp = sweep_cmd("report", cmd_report, "write an offline HTML report with tables, figures and definitions",
+                   "output directory (default <sweep-dir>/report)")
+    sp.add_argument("--regions", action="append", metavar="DIR",
+                    help="add a region study's section (dock-sweep --kind ...; repeatable; docs/regions.md)")
+    sp.add_argument("--go-around", nargs=2, metavar=("SINGLE_DIR", "GO_AROUND_DIR"),
+                    help="add the go-around comparison's section (dock-tools go-around; docs/go-around.md)")
+    sp = sub.add_parser("regions", help="the region studies' maps, agreement numbers and areas (docs/regions.md)",
+                        description="read a region study (dock-sweep --kind entrance-region or "
+                                    "region-of-attraction): part 1 the outcome map over the start's (offset, "
+                                    "heading) per level and current with g's zero contour and the agreement of "
+                                    "g's sign with docking; part 2 each law's docking region, mean g and area")
+    sp.add_argument("sweep_dir", help="the region study's sweep directory")
+    sp.add_argument("--out", metavar="DIR", help="output directory (default <sweep-dir>/regions)")
+    sp.set_defaults(func=cmd_regions)
     sp = sub.add_parser("definitions", help="print the definitions of g, the score and the tables' columns",
                         description="print the definitions of g, the score and the tables' columns")
     _g_options(sp)

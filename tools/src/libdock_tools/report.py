@@ -40,8 +40,9 @@ def _level_table(summary, i):
     return {"level": int(summary.levels[i]), "head": head, "rows": rows}
 
 
-def render_report(sweep, summary, figures, table_files, by_reading=None):
-    """The report's HTML text (figures / table_files: paths relative to the report's folder)."""
+def render_report(sweep, summary, figures, table_files, by_reading=None, sections=(), go_around=None):
+    """The report's HTML text (figures / table_files: paths relative to the report's folder);
+    sections: region studies' sections (regions.section), go_around: regions.go_around_section."""
     s = summary
     counts = s.counts.sum(axis=(0, 1))
     manifest_text = ""
@@ -83,6 +84,7 @@ def render_report(sweep, summary, figures, table_files, by_reading=None):
         "figures": figures,
         "method_maps": method_maps,
         "ours_note": tables.OURS_NOTE if any(method_label(m) != method_name(m) for m in s.methods) else "",
+        "sections": list(sections), "go_around": go_around,
     }
     return _environment().get_template("report.html.j2").render(**context)
 
@@ -90,15 +92,26 @@ def render_report(sweep, summary, figures, table_files, by_reading=None):
 REPORT_PAGE = "index.html"
 
 
-def write_report(sweep, summary, out_dir, by_reading=None):
+def write_report(sweep, summary, out_dir, by_reading=None, region_dirs=(), go_around=None):
     """Writes index.html, the tables (md/csv) and every figure into out_dir under the write rule
     (safe_write; the sweep's results log and manifest are its inputs, never replaced; every name is
     checked before the first is written). Returns index.html's path.
-    by_reading: {reading: Summary} of the same runs for the sensitivity table."""
-    with safe_write.output_dir(out_dir, getattr(sweep, "inputs", ())) as od:
+    by_reading: {reading: Summary} of the same runs for the sensitivity table. region_dirs: region
+    studies (docs/regions.md), each a section with its outputs in out_dir/region<k>/; go_around:
+    (single_dir, go_around_dir), the go-around comparison's section (docs/go-around.md)."""
+    from . import regions
+    studies = [regions.load_study(d) for d in region_dirs]  # every input read before anything is written
+    ga = regions.go_around_section(*go_around) if go_around else None
+    inputs = tuple(getattr(sweep, "inputs", ())) + tuple(p for st in studies for p in st.inputs)
+    with safe_write.output_dir(out_dir, inputs) as od:
         od.check_all(list(plots.figure_names(summary).values()) + tables.table_names(summary) + [REPORT_PAGE])
+        sections = []
+        for k, st in enumerate(studies):
+            o = regions.write_outputs(st, os.path.join(od.path, f"region{k + 1}"))
+            sections.append(regions.section(o, lambda p: os.path.relpath(p, od.path)))
         figs = plots.all_figures(summary, od)
         tpaths = tables.write_tables(summary, od, by_reading)
         rel = {k: os.path.relpath(p, od.path) for k, p in figs.items()}
-        html_text = render_report(sweep, summary, rel, [os.path.relpath(p, od.path) for p in tpaths], by_reading)
+        html_text = render_report(sweep, summary, rel, [os.path.relpath(p, od.path) for p in tpaths], by_reading,
+                                  sections, ga)
         return od.write_text(REPORT_PAGE, html_text)

@@ -452,8 +452,12 @@ def summarise(results: np.ndarray, manifest: dict | None = None, reading=analysi
 
 
 def summarise_sweep(path, reading=analysis.DEFAULT_READING, literal_g=False):
-    """load_sweep + summarise; returns (sweep, summary)."""
+    """load_sweep + summarise; returns (sweep, summary). A region study (docs/regions.md) is not
+    scored over the current grid: SweepError names `dock-tools regions`."""
     sw = load_sweep(path)
+    if sw.manifest and "kind" in sw.manifest:
+        raise SweepError(f"{sw.path}: a region study ({sw.manifest['kind']}, docs/regions.md), not a scored "
+                         f"sweep: read it with `dock-tools regions` or `dock-tools report`")
     s = summarise(sw.results, sw.manifest, reading, literal_g)
     s.notes = sw.warnings + s.notes
     return sw, s
