@@ -11,6 +11,7 @@
 // u_dock as references, mode 0, status DOCK_OK.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,8 @@ struct GuidanceConfig {
     std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
     /// kHoldMethodId: the constant heading reference [rad] (the run's start heading); with it the
     /// surge reference is dock_speed_mps and no law runs (no PIL, no supervisor, no law settings).
-    double hold_heading_rad = 0.0;
+    /// NaN until set: a hold without a heading (dock-vehicle's --method hold) is refused.
+    double hold_heading_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A processor-in-the-loop failure during a step; what() names it in one line. link(): the link

@@ -106,7 +106,7 @@ def cmd_report(args):
         return 0
     if regions.is_region_study(args.sweep_dir):  # a region study: its section (and the others asked for)
         path = regions.write_report([args.sweep_dir] + list(args.regions or []), _out(args, "report"),
-                                    args.go_around)
+                                    args.go_around, args.reading)
         print(f"report: {os.path.abspath(path)}")
         return 0
     sw, s = _summary(args)
@@ -322,6 +322,9 @@ def build_parser():
                                     "g's sign with docking; part 2 each law's docking region, mean g and area")
     sp.add_argument("sweep_dir", help="the region study's sweep directory")
     sp.add_argument("--out", metavar="DIR", help="output directory (default <sweep-dir>/regions)")
+    from .analysis import DEFAULT_READING, READINGS
+    sp.add_argument("--reading", choices=READINGS, default=DEFAULT_READING,
+                    help="the reading of eqs. (43)-(45) g is computed in (docs/scoring.md; default survey)")
     sp.set_defaults(func=cmd_regions)
     sp = sub.add_parser("definitions", help="print the definitions of g, the score and the tables' columns",
                         description="print the definitions of g, the score and the tables' columns")

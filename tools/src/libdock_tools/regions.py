@@ -50,7 +50,7 @@ AREA_DEFINITION = (
     "axes, in m x m x deg (with one distance: not defined).")
 AGREEMENT_DEFINITION = (
     "Agreement of g with the contacts: g of eq. (46) from the pose at the nose's crossing of the mouth plane "
-    "(survey reading, docs/scoring.md), as printed: no min(g, 0); a run whose nose never crossed has g = -1. "
+    "(in the reading named with the table, docs/scoring.md), as printed: no min(g, 0); a run whose nose never crossed has g = -1. "
     "'g > 0 docked' is the share of the runs with g > 0 that dock, 'g <= 0 docked' the share of those with "
     "g <= 0 that dock. The survey designed g so that g > 0 exactly when the vehicle enters (IV-D): the first "
     "share 1 and the second 0 would be full agreement. The shares depend on the start grid's extent.")
@@ -84,6 +84,7 @@ class RegionStudy:
     duplicates: int = 0
     notes: list = field(default_factory=list)
     inputs: tuple = ()
+    reading: str = analysis.DEFAULT_READING
 
     @property
     def axes(self):
@@ -92,8 +93,8 @@ class RegionStudy:
                 np.asarray(g["headings_deg"], float))
 
 
-def from_results(results, manifest, path="", notes=(), inputs=()):
-    """A RegionStudy of a results array and its (checked) manifest."""
+def from_results(results, manifest, path="", notes=(), inputs=(), reading=analysis.DEFAULT_READING):
+    """A RegionStudy of a results array and its (checked) manifest; g in `reading` (docs/scoring.md)."""
     kind = manifest.get("kind") if manifest else None
     if kind not in KINDS:
         raise RegionError(f"{path or 'the sweep'}: not a region study (its manifest has no 'kind' "
@@ -114,14 +115,14 @@ def from_results(results, manifest, path="", notes=(), inputs=()):
     h = np.array([a[2] for a in ax], float)
     docked = rows["outcome"] == OUTCOME_CODES["docked"]
     return RegionStudy(path, manifest, kind, rows, si, d, y, h,
-                       analysis.entrance_g(rows, "survey", literal=True), analysis.entrance_g(rows, "survey"),
-                       docked, outcome_class(rows["outcome"]), dup, list(notes), tuple(inputs))
+                       analysis.entrance_g(rows, reading, literal=True), analysis.entrance_g(rows, reading),
+                       docked, outcome_class(rows["outcome"]), dup, list(notes), tuple(inputs), reading)
 
 
-def load_study(path) -> RegionStudy:
+def load_study(path, reading=analysis.DEFAULT_READING) -> RegionStudy:
     """Loads a region study's sweep directory (sweep.load_sweep's checks, then the kind)."""
     sw = load_sweep(path)
-    return from_results(sw.results, sw.manifest, sw.path, sw.warnings, sw.inputs)
+    return from_results(sw.results, sw.manifest, sw.path, sw.warnings, sw.inputs, reading)
 
 
 def is_region_study(path) -> bool:
@@ -354,7 +355,7 @@ def entrance_figure(study, out, name):
     for row in axes:
         row[0].set_ylabel("start heading [deg]")
     handles = [Patch(color=c, label=n) for c, n in zip(CLASS_COLOURS, CLASSES)]
-    handles.append(plt.Line2D([], [], color="k", label="g = 0 (eq. 46 at the crossing)"))
+    handles.append(plt.Line2D([], [], color="k", label=f"g = 0 (eq. 46 at the crossing, {study.reading} reading)"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(f"Entrance region, hold from {d_ax[0]:g} m before the mouth plane: outcome over the start",
                  fontsize=10)
@@ -385,7 +386,10 @@ def crossing_figure(study, out, name):
     hlim = (min(-30.0, float(np.min(hs))) if hs.size else -30.0, max(30.0, float(np.max(hs))) if hs.size else 30.0)
     yy, hh = np.meshgrid(np.linspace(*ylim, 301), np.linspace(*hlim, 301))
     a = np.radians(hh)
-    gx, gy = MOUTH_X_M - NOSE_AHEAD_M * np.cos(a), yy - NOSE_AHEAD_M * np.sin(a)
+    if study.reading == "nose":  # alpha_o from the nose itself
+        gx, gy = np.full_like(yy, MOUTH_X_M), yy
+    else:  # {B} 0.8 m behind the nose (the course reading drawn without crab: alpha = the heading)
+        gx, gy = MOUTH_X_M - NOSE_AHEAD_M * np.cos(a), yy - NOSE_AHEAD_M * np.sin(a)
     g = analysis.geometric_value(gx, gy, a, side_y=yy)
     fig, axes = plt.subplots(len(currents), len(levels), figsize=(4.0 * len(levels), 3.6 * len(currents) + 0.7),
                              squeeze=False, sharex=True, sharey=True)
@@ -409,7 +413,7 @@ def crossing_figure(study, out, name):
     for row in axes:
         row[0].set_ylabel("heading at the crossing [deg]")
     handles = [Patch(color=c, label=n) for c, n in zip(CLASS_COLOURS, CLASSES)]
-    handles.append(plt.Line2D([], [], color="k", label="g = 0 (eq. 46, survey reading)"))
+    handles.append(plt.Line2D([], [], color="k", label=f"g = 0 (eq. 46, {study.reading} reading)"))
     handles.append(plt.Line2D([], [], color="k", ls=":", label="rim (mouth radius)"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle("Entrance region at the crossing: the pose where the nose meets the mouth plane, by outcome",
@@ -428,8 +432,8 @@ def attraction_figure(study, out, name, level, ci, what="docked"):
     mids = [m for m in study.manifest["method_ids"]]
     ncol = min(4, len(mids))
     nrow = (len(mids) + ncol - 1) // ncol
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.1 * nrow + 0.8), squeeze=False,
-                             sharex=True, sharey=True)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.3 * ncol + 1.2, 3.2 * nrow + 0.8), squeeze=False,
+                             sharex=True, sharey=True, constrained_layout=True)
     rows = {r["method_id"]: r for r in attraction_rows(study) if r["level"] == level and r["current_index"] == ci}
     mesh = None
     for k, mid in enumerate(mids):
@@ -443,8 +447,8 @@ def attraction_figure(study, out, name, level, ci, what="docked"):
             mesh = ax.pcolormesh(_edges(y_ax), _edges(h_ax), m, cmap="RdYlGn", vmin=-1, vmax=1, shading="flat")
         r = rows.get(mid)
         share = np.mean(r["area_share"]) if r else math.nan
-        ax.set_title(f"{method_label(mid)}: docked {r['docked'] if r else 0}/{r['runs'] if r else 0}, "
-                     f"mean share {_f(share, 2)}", fontsize=8)
+        ax.set_title(f"{method_label(mid)}\ndocked {r['docked'] if r else 0}/{r['runs'] if r else 0}, "
+                     f"mean area share {_f(share, 2)}", fontsize=8)
     for k in range(len(mids), nrow * ncol):
         axes[k // ncol][k % ncol].axis("off")
     for ax in axes[-1]:
@@ -455,7 +459,7 @@ def attraction_figure(study, out, name, level, ci, what="docked"):
     cur = (u[ci // len(v)], v[ci % len(v)])
     label = ("share of the start distances that dock" if what == "docked" else
              "mean g over the start distances (min(g, 0) when not docked)")
-    fig.colorbar(mesh, ax=axes.ravel().tolist(), shrink=0.8, label=label)
+    fig.colorbar(mesh, ax=axes.ravel().tolist(), shrink=0.9, aspect=30, label=label)
     fig.suptitle(f"Region of attraction, Level {level}, current ({cur[0]:g}, {cur[1]:g}) m/s, distances "
                  f"{', '.join(f'{d:g}' for d in d_ax)} m", fontsize=10)
     return save_png(fig, out, name)
@@ -523,7 +527,8 @@ def describe(study):
             f"the laws from {{B}} at x = -d, d = {rng(d, 'm')}")
     return (f"{study.kind}: {what}; offsets {rng(y, 'm')}, headings {rng(h, 'deg')}; levels "
             f"{', '.join(str(x) for x in m['levels'])}; {len(m['currents_u_mps']) * len(m['currents_v_mps'])} "
-            f"current(s); {m['trials']} trial(s) per start state; {len(study.rows)} of {m['run_count']} runs"
+            f"current(s); {m['trials']} trial(s) per start state; {len(study.rows)} of {m['run_count']} runs; g in "
+            f"the {study.reading} reading"
             + (f"; {study.duplicates} repeated runs dropped (the last written kept)" if study.duplicates else ""))
 
 
@@ -556,13 +561,13 @@ def section(outputs, rel):
             "figures": [rel(p) for p in outputs.figures.values()], "tables": [rel(p) for p in outputs.tables]}
 
 
-def write_report(study_dirs, out_dir, go_around=None):
+def write_report(study_dirs, out_dir, go_around=None, reading=analysis.DEFAULT_READING):
     """An offline HTML page (index.html in out_dir) with a section per region study and, with
     go_around = (single_dir, go_around_dir), the go-around comparison (docs/go-around.md)."""
     import datetime as _dt
 
     from .report import _environment
-    studies = [load_study(d) for d in study_dirs]
+    studies = [load_study(d, reading) for d in study_dirs]
     inputs = tuple(p for s in studies for p in s.inputs)
     sections = []
     for k, s in enumerate(studies):
@@ -592,8 +597,8 @@ def go_around_section(single_dir, ga_dir):
 
 
 def main_regions(args):
-    """dock-tools regions DIR [--out OUT]: prints the tables, writes tables and figures."""
-    study = load_study(args.sweep_dir)
+    """dock-tools regions DIR [--out OUT] [--reading R]: prints the tables, writes tables and figures."""
+    study = load_study(args.sweep_dir, args.reading)
     out = args.out or os.path.join(args.sweep_dir, "regions")
     o = write_outputs(study, out)
     print(describe(study))

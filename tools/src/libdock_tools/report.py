@@ -100,7 +100,7 @@ def write_report(sweep, summary, out_dir, by_reading=None, region_dirs=(), go_ar
     studies (docs/regions.md), each a section with its outputs in out_dir/region<k>/; go_around:
     (single_dir, go_around_dir), the go-around comparison's section (docs/go-around.md)."""
     from . import regions
-    studies = [regions.load_study(d) for d in region_dirs]  # every input read before anything is written
+    studies = [regions.load_study(d, summary.reading) for d in region_dirs]  # every input read before anything is written
     ga = regions.go_around_section(*go_around) if go_around else None
     inputs = tuple(getattr(sweep, "inputs", ())) + tuple(p for st in studies for p in st.inputs)
     with safe_write.output_dir(out_dir, inputs) as od:
