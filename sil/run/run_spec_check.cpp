@@ -7,8 +7,8 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/scenario.hpp"
-#include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/law_settings.hpp"
+#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 

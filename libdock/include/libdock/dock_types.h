@@ -42,20 +42,20 @@ typedef enum {
 
 /** Law phases, one enum for all laws so that a log shows the phase with one number. */
 typedef enum {
-    DOCK_MODE_UNINIT = 0,             /**< no valid step yet */
-    DOCK_MODE_PURSUIT = 1,            /**< pure pursuit / PGCC: steering to the look-ahead point */
-    DOCK_MODE_CROSS_TRACK = 2,        /**< cross-track PID on the centre line */
-    DOCK_MODE_TD_CROSS_TRACK = 10,    /**< touchdown: cross-track phase, crab angle beta from the PID */
-    DOCK_MODE_TD_FINAL_ALIGN = 11,    /**< touchdown: cosine final alignment, eq. (10) */
-    DOCK_MODE_SS_CROSS_TRACK = 20,    /**< sideslip: cross-track until the crab angle settles (before cp 1) */
-    DOCK_MODE_SS_SLIDE_OUT = 21,      /**< sideslip: heading held at beta, drifting to the offset path (cp 1 -> 2) */
-    DOCK_MODE_SS_PARALLEL = 22,       /**< sideslip: following the offset path parallel to the axis (cp 2 -> 3) */
-    DOCK_MODE_SS_FINAL = 23,          /**< sideslip: final blend, eqs. (13)-(21) (after cp 3; cp = change point) */
-    DOCK_MODE_SP_APPROACH = 30,       /**< sliding path: ILOS on the approach path offset by y_a */
-    DOCK_MODE_SP_SLIDE_ILOS = 31,     /**< sliding path: ILOS on the sliding path */
-    DOCK_MODE_SP_SLIDE_SRG = 32,      /**< sliding path: speed-regulated guidance, heading 0 */
-    DOCK_MODE_AE_APPROACH = 60,       /**< ALOS entry: ALOS on the entry line, managed surge */
-    DOCK_MODE_AE_INSIDE = 61,         /**< ALOS entry: the nose past the mouth plane (line and estimate frozen) */
+    DOCK_MODE_UNINIT = 0,              /**< no valid step yet */
+    DOCK_MODE_PURSUIT = 1,             /**< pure pursuit / PGCC: steering to the look-ahead point */
+    DOCK_MODE_CROSS_TRACK = 2,         /**< cross-track PID on the centre line */
+    DOCK_MODE_TD_CROSS_TRACK = 10,     /**< touchdown: cross-track phase, crab angle beta from the PID */
+    DOCK_MODE_TD_FINAL_ALIGN = 11,     /**< touchdown: cosine final alignment, eq. (10) */
+    DOCK_MODE_SS_CROSS_TRACK = 20,     /**< sideslip: cross-track until the crab angle settles (before cp 1) */
+    DOCK_MODE_SS_SLIDE_OUT = 21,       /**< sideslip: heading held at beta, drifting to the offset path (cp 1 -> 2) */
+    DOCK_MODE_SS_PARALLEL = 22,        /**< sideslip: following the offset path parallel to the axis (cp 2 -> 3) */
+    DOCK_MODE_SS_FINAL = 23,           /**< sideslip: final blend, eqs. (13)-(21) (after cp 3; cp = change point) */
+    DOCK_MODE_SP_APPROACH = 30,        /**< sliding path: ILOS on the approach path offset by y_a */
+    DOCK_MODE_SP_SLIDE_ILOS = 31,      /**< sliding path: ILOS on the sliding path */
+    DOCK_MODE_SP_SLIDE_SRG = 32,       /**< sliding path: speed-regulated guidance, heading 0 */
+    DOCK_MODE_AE_APPROACH = 60,        /**< ALOS entry: ALOS on the entry line, managed surge */
+    DOCK_MODE_AE_INSIDE = 61,          /**< ALOS entry: the nose past the mouth plane (line and estimate frozen) */
     DOCK_MODE_FUZZY_SECTION_BASE = 40, /**< fuzzy: 40 + k when section k (1..15) fires most */
     DOCK_MODE_GA_STOP = 90,            /**< go-around supervisor (go_around.h): stopping, heading held */
     DOCK_MODE_GA_TURN = 91,            /**< go-around supervisor: turning in place to point out along the axis */
