@@ -29,8 +29,17 @@ int parse(CLI::App& app, int argc, char** argv, const std::string& program);
 void add_law_options(CLI::App& app, std::vector<std::string>* sets, std::string* station_estimate);
 
 /// Resolves the --set texts through the settings catalog (sil/run/settings.hpp: the laws' and the
-/// bench's tables) and normalises them; throws UsageError naming the option.
+/// bench's tables) and normalises them; the supervisor's (go-around.NAME=VALUE) are left to
+/// resolve_supervisor_sets. Throws UsageError naming the option.
 std::vector<Setting> resolve_sets(const std::vector<std::string>& sets);
+
+/// Adds --supervisor go-around (docs/go-around.md).
+void add_supervisor_option(CLI::App& app, std::string* supervisor);
+
+/// Resolves the --set texts of the go-around supervisor (normalise_supervisor_settings); they need
+/// --supervisor go-around. Throws UsageError naming the option.
+std::vector<SupervisorSetting> resolve_supervisor_sets(const std::vector<std::string>& sets,
+                                                       const std::string& supervisor);
 
 /// Adds --pil [FIRMWARE]: the law runs on the Cortex-M4F firmware in QEMU (docs/pil.md).
 CLI::Option* add_pil_option(CLI::App& app, std::string* firmware);
@@ -50,7 +59,7 @@ int connect_timeout_ms(double seconds);
 /// The firmware image's identity for a PIL sweep's manifest: its SHA-256 (hex). Throws UsageError.
 std::string firmware_identity(const PilEndpoint& endpoint);
 
-/// Adds --version: "PROGRAM VERSION (result schema 2, manifest version 2)" on stdout, exit 0.
+/// Adds --version: "PROGRAM VERSION (result schema 3, manifest version 2)" on stdout, exit 0.
 void add_version_flag(CLI::App& app, const std::string& program);
 
 /// Parses exactly n comma-separated finite numbers; throws UsageError naming the option.

@@ -116,6 +116,8 @@ GuidanceConfig guidance_config(const RunSpec& spec, double u_dock, const LowLeve
     g.yaw_rate_max_radps = control.yaw_rate_max_radps;
     g.law_settings = spec.law_settings;
     g.pil = spec.pil;
+    g.go_around = !spec.supervisor.empty();
+    g.supervisor_settings = spec.supervisor_settings;
     return g;
 }
 
@@ -124,7 +126,7 @@ dock::run_result_t result_skeleton(const RunSpec& spec, uint64_t seed, double u_
                                    StationEstimate station_mode, bool truth_information, double vehicle_mass_kg,
                                    double time_limit_s) {
     dock::run_result_t r{};
-    r.schema_version = 2;
+    r.schema_version = static_cast<int16_t>(kRunResultSchemaVersion);
     r.method = method_name(spec.method_id);
     r.method_id = static_cast<int8_t>(spec.method_id);
     r.level = static_cast<int8_t>(spec.level);
@@ -347,7 +349,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
     check_start(spec, station, vehicle);
     const double time_limit = (spec.time_limit_s > 0.0)
                                   ? spec.time_limit_s
-                                  : automatic_time_limit_s(std::hypot(start.x_m, start.y_m), u_dock);
+                                  : spec_automatic_time_limit_s(spec, std::hypot(start.x_m, start.y_m), u_dock);
     const LoopSteps steps = loop_steps(kPlantStepS, time_limit);
     const LowLevelControlParams cparams = controller_params_for(vehicle, loop_rates::kControlPeriodS);
     const NavPrior prior = navigation_prior(spec.level, start, seed, sensing.prior_sigma_m);
@@ -367,6 +369,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
         if (spec.realtime_factor > 0.0) pacer.reset(new Pacer(spec.realtime_factor));
         end = run_loop(steps, bus, log.get(), true, pacer.get(), plant_side, remote, recorder);
         finish_result(r, recorder, end, plant_side.truth(), steps.dt_s, spec.zero_wall_time, wall_start);
+        r.attempts = 1;  // dock-vehicle runs the law alone (--supervisor is refused with --vehicle external)
         if (spec.wire.report) {
             WireReport& rep = *spec.wire.report;
             rep.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
@@ -388,6 +391,7 @@ dock::run_result_t run_one(const RunSpec& spec) {
         if (spec.realtime_factor > 0.0) pacer.reset(new Pacer(spec.realtime_factor));
         end = run_loop(steps, bus, log.get(), recording, pacer.get(), plant_side, vehicle_side, recorder);
         finish_result(r, recorder, end, plant_side.truth(), steps.dt_s, spec.zero_wall_time, wall_start);
+        r.attempts = static_cast<int8_t>(vehicle_side.attempts());
         if (wire && spec.wire.report) {
             spec.wire.report->loop_wall_s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();

@@ -34,6 +34,8 @@ struct RunSpec {
         "fixes";                   ///< Levels 2/3: "fixes", "fixes-gated" or "filtered" (sil::StationEstimate)
     WireEndpoint wire;             ///< a real LCM: the live tap, or the split run's link (docs/sil-loop.md)
     double realtime_factor = 0.0;  ///< > 0: simulated seconds per wall second the loop keeps to; 0 as fast as it goes
+    std::string supervisor;        ///< "" (the law alone) or "go-around" (libdock/go_around.h, docs/go-around.md)
+    std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
 };
 
 }  // namespace sil

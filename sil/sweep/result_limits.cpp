@@ -83,7 +83,8 @@ struct Table {
     std::vector<std::string> estimates;
     std::string estimate_list;  // "truth, fixes, fixes-gated or filtered"
     std::string level1_estimate;
-    std::string truth_setting;  // the setting that gives the laws the truth at Levels 2/3
+    std::string attempts_message;  // "{value}" the run's attempts, "{most}" the manifest's bound
+    std::string truth_setting;     // the setting that gives the laws the truth at Levels 2/3
     std::vector<const Field*> doubles;
 };
 
@@ -125,6 +126,7 @@ Table load_table() {
         t.limits.max_channel_bytes = ev.at("max_channel_bytes").get<std::int32_t>();
         t.limits.max_data_bytes = ev.at("max_data_bytes").get<std::int32_t>();
         t.limits.schema1_fingerprint = std::stoull(j.at("schema1_fingerprint").get<std::string>(), nullptr, 16);
+        t.limits.schema2_fingerprint = std::stoull(j.at("schema2_fingerprint").get<std::string>(), nullptr, 16);
         t.limits.schema_version = j.at("schema_version").get<int>();
         const json& m = j.at("against_manifest");
         t.limits.current_tolerance_mps = number_at(m, "current_tolerance_mps");
@@ -132,6 +134,11 @@ Table load_table() {
         t.limits.heading_tolerance_rad = number_at(m, "heading_tolerance_rad");
         t.limits.level1_start_m = number_at(m, "level1_start_perturbation_m");
         t.limits.level1_heading_rad = number_at(m, "level1_heading_perturbation_deg") * kPi / 180.0;
+        const json& at = m.at("attempts");
+        field_named(at.at("field").get<std::string>());
+        t.limits.attempts_without_supervisor = at.at("without_supervisor").get<int>();
+        t.limits.supervisor_default_attempts = at.at("supervisor_default").get<int>();
+        t.attempts_message = at.at("message").get<std::string>();
         t.identity = rows_of(j.at("identity"));
         t.values = rows_of(j.at("values"));
         for (const json& s : j.at("sections")) {
@@ -271,6 +278,16 @@ std::string check_result_against(const Result& r, const WorkList& work, std::siz
     if (r.station_estimate != estimate) {
         return "run " + to_string(key) + " has station estimate '" + printable(r.station_estimate) +
                "', the manifest '" + estimate + "'";
+    }
+    const int most =
+        q.supervisor.empty() ? lim.attempts_without_supervisor : supervisor_plan(q.supervisor_settings).max_attempts;
+    if (r.attempts > most) {
+        std::string text = table().attempts_message;
+        for (const auto& [mark, value] : {std::pair<std::string, int>{"{value}", r.attempts}, {"{most}", most}}) {
+            const std::size_t i = text.find(mark);
+            if (i != std::string::npos) text.replace(i, mark.size(), std::to_string(value));
+        }
+        return "run " + to_string(key) + " " + text;
     }
     const std::string settings = settings_text(spec.law_settings);
     if (r.law_settings != settings) {

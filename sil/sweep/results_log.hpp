@@ -58,7 +58,7 @@ using ResultVisitor = std::function<void(const dock::run_result_t&, std::size_t,
 /// decodes to exactly its length as dock.run_result_t and it passes check_result_fields (and,
 /// with a work list, check_result_against). After an invalid event, reading goes on at the next
 /// sync word, so the valid events behind a damaged one are found. Throws std::runtime_error for a
-/// schema 1 event (the log is refused by name). `name` is used in messages.
+/// schema 1 or schema 2 event (the log is refused by name). `name` is used in messages.
 ResultsLogScan scan_results(const unsigned char* data, std::size_t size, const std::string& name, const WorkList* work,
                             const ResultVisitor& visit);
 

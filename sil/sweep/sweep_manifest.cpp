@@ -127,6 +127,13 @@ std::string manifest_json(const SweepRequest& r) {
     j["station_estimate"] = r.station_estimate;
     j["guidance"] = r.guidance;
     if (r.guidance == "pil") j["pil_firmware_sha256"] = r.pil_firmware_sha256;  // host manifests: no key
+    if (!r.supervisor.empty()) {  // only then: a sweep without it keeps the layout of before
+        j["supervisor"] = r.supervisor;
+        std::vector<std::string> sup;
+        for (const SupervisorSetting& x : r.supervisor_settings)
+            sup.push_back(supervisor_setting_text(x));
+        j["supervisor_settings"] = sup;
+    }
     j["run_count"] = r.run_count();
     j["results_log"] = "results.lcmlog";
     j["results_channel"] = kResultsChannel;
@@ -175,6 +182,13 @@ SweepRequest parse_manifest(const std::string& text) {
     }
     if (version.get<long long>() != kManifestVersion) {
         fail("manifest_version " + version.dump() + " (this program reads " + std::to_string(kManifestVersion) + ")");
+    }
+    // a results log of the schema before this one, refused by name (the schema would only say "3")
+    const auto schema = doc.find("result_schema_version");
+    if (schema != doc.end() && schema->is_number_integer() && schema->get<long long>() == 2) {
+        fail("result_schema_version 2 (written by an older dock-sweep, before the run result recorded its attempts "
+             "and thruster effort); this program writes " +
+             std::to_string(kResultSchemaVersion) + ": use another --out directory or --force-new");
     }
     // formats/sweep_manifest.schema.json: every key, type and range (the tools apply the same file)
     const std::string problem = manifest_schema_problem(text);
@@ -227,6 +241,17 @@ SweepRequest parse_manifest(const std::string& text) {
     // the firmware's identity (the schema: 64 hex digits, a "pil" sweep only; a PIL manifest from
     // before it records none, so no request matches it)
     if (doc.contains("pil_firmware_sha256")) r.pil_firmware_sha256 = doc.at("pil_firmware_sha256").get<std::string>();
+    // the go-around supervisor (the schema: both keys or neither, not in a "pil" sweep; the
+    // parameter row's names, ranges and spelling here, docs/go-around.md)
+    if (doc.contains("supervisor")) {
+        r.supervisor = doc.at("supervisor").get<std::string>();
+        try {
+            r.supervisor_settings =
+                parse_supervisor_settings_list(doc.at("supervisor_settings").get<std::vector<std::string>>());
+        } catch (const std::invalid_argument& e) {
+            fail(std::string("\"supervisor_settings\": ") + e.what());
+        }
+    }
     try {
         validate_request(r);
     } catch (const std::invalid_argument& e) {
@@ -286,6 +311,14 @@ std::vector<std::string> request_differences(const SweepRequest& a, const SweepR
         d.push_back("station estimate: manifest " + a.station_estimate + ", request " + b.station_estimate);
     }
     if (a.guidance != b.guidance) d.push_back("guidance: manifest " + a.guidance + ", request " + b.guidance);
+    const auto sup = [](const SweepRequest& r) {
+        return r.supervisor.empty()
+                   ? std::string("none")
+                   : r.supervisor + (r.supervisor_settings.empty()
+                                         ? std::string()
+                                         : " (" + supervisor_settings_text(r.supervisor_settings) + ")");
+    };
+    if (sup(a) != sup(b)) d.push_back("supervisor: manifest " + sup(a) + ", request " + sup(b));
     if (a.guidance == b.guidance && a.pil_firmware_sha256 != b.pil_firmware_sha256) {
         const auto id = [](const std::string& h) { return h.empty() ? std::string("(none recorded)") : h; };
         d.push_back("PIL firmware (SHA-256): manifest " + id(a.pil_firmware_sha256) + ", request " +

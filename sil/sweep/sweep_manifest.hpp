@@ -11,12 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "sil/run/run.hpp"
 #include "sil/sweep/sweep_request.hpp"
 
 namespace sil {
 
-constexpr int kManifestVersion = 2;      ///< this layout
-constexpr int kResultSchemaVersion = 2;  ///< run_result_t schema of the results log
+constexpr int kManifestVersion = 2;                            ///< this layout
+constexpr int kResultSchemaVersion = kRunResultSchemaVersion;  ///< run_result_t schema of the results log
 
 /// The software's version (the project's, from CMake), as the manifest's "software_version".
 const char* software_version();

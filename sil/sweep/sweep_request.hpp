@@ -52,6 +52,8 @@ struct SweepRequest {
     std::string guidance =
         "host";  ///< where the laws run: "host" (libdock in the bench) or "pil" (the firmware, docs/pil.md)
     std::string pil_firmware_sha256;  ///< guidance "pil": the firmware image's identity (SHA-256, hex); else empty
+    std::string supervisor;           ///< "" (the laws alone) or "go-around" (docs/go-around.md)
+    std::vector<SupervisorSetting> supervisor_settings;  ///< the supervisor's parameters away from its defaults
 
     std::size_t grid_size() const { return currents_u_mps.size() * currents_v_mps.size(); }
     /// levels x methods x grid x trials (saturates at SIZE_MAX instead of wrapping).

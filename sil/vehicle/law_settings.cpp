@@ -5,9 +5,11 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "libdock/dock_law.h"
 #include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 #include "sil/vehicle/methods.hpp"
 
 namespace sil {
@@ -73,6 +75,79 @@ void check_law(int method_id, const std::vector<SettingRow>& rows, const Setting
     }
 }
 
+// The go-around supervisor's table (dock_go_around_param_table) as a settings table of its own
+// catalog: the supervisor's settings are the manifest's supervisor_settings, not law_settings.
+constexpr int kSupervisorTableId = 1;
+
+void check_supervisor(const std::vector<SettingRow>& rows, const SettingValues& values) {
+    const dock_param_desc_t* desc = nullptr;
+    std::uint32_t count = 0;
+    (void)dock_go_around_param_table(&desc, &count);  // non-NULL arguments: cannot fail
+    dock_go_around_params_t p{};
+    (void)dock_go_around_default_params(&p);
+    std::string mine;
+    for (const auto& [index, value] : values) {
+        if (dock_param_table_set(desc, count, &p, index, static_cast<float>(value)) != DOCK_OK) {
+            throw std::invalid_argument(std::string(kGoAroundName) + "." + rows[index].name + "=" +
+                                        SettingCatalog::value_text(rows[index], value) + ": refused; " +
+                                        SettingCatalog::describe(rows[index]));
+        }
+        if (value != rows[index].default_value) {
+            mine += (mine.empty() ? "" : ";") + std::string(kGoAroundName) + "." + rows[index].name + "=" +
+                    SettingCatalog::value_text(rows[index], value);
+        }
+    }
+    std::int32_t bad = -1;
+    if (dock_go_around_param_check(&p, &bad) != DOCK_OK) {
+        if (bad >= 0 && static_cast<std::size_t>(bad) < rows.size()) {
+            throw std::invalid_argument("the settings of go-around put " + rows[static_cast<std::size_t>(bad)].name +
+                                        " out of its allowed range (" +
+                                        SettingCatalog::describe(rows[static_cast<std::size_t>(bad)]) +
+                                        "; max_attempts must be a whole number)");
+        }
+        throw std::invalid_argument("the settings of go-around (" + mine +
+                                    ") break a rule between its parameters: standoff_m must exceed gate_margin_m + "
+                                    "nose_offset_m - mouth_x_m (docs/parameters.md)");
+    }
+}
+
+const SettingCatalog& supervisor_catalog() {
+    static const SettingCatalog catalog = [] {
+        const dock_param_desc_t* desc = nullptr;
+        std::uint32_t count = 0;
+        (void)dock_go_around_param_table(&desc, &count);
+        SettingTable t;
+        t.id = kSupervisorTableId;
+        t.name = kGoAroundName;
+        t.what = "libdock's go-around supervisor (docs/go-around.md)";
+        for (std::uint32_t i = 0; i < count; ++i)
+            t.rows.push_back(row_of(desc[i], i));
+        t.check = [rows = t.rows](const SettingValues& values) { check_supervisor(rows, values); };
+        return SettingCatalog({t});
+    }();
+    return catalog;
+}
+
+Setting as_setting(const SupervisorSetting& s) {
+    return Setting{kSupervisorTableId, s.index, static_cast<double>(s.value)};
+}
+
+SupervisorSetting as_supervisor(const Setting& s) { return SupervisorSetting{s.index, static_cast<float>(s.value)}; }
+
+std::vector<SupervisorSetting> as_supervisor(const std::vector<Setting>& v) {
+    std::vector<SupervisorSetting> out;
+    for (const Setting& s : v)
+        out.push_back(as_supervisor(s));
+    return out;
+}
+
+std::vector<Setting> as_settings(const std::vector<SupervisorSetting>& v) {
+    std::vector<Setting> out;
+    for (const SupervisorSetting& s : v)
+        out.push_back(as_setting(s));
+    return out;
+}
+
 }  // namespace
 
 std::vector<SettingTable> law_setting_tables() {
@@ -93,6 +168,56 @@ std::vector<SettingTable> law_setting_tables() {
         out.push_back(std::move(t));
     }
     return out;
+}
+
+// ---- the go-around supervisor ----------------------------------------------------------------
+
+const char* const kGoAroundName = "go-around";
+
+bool is_supervisor_setting(const std::string& text) {
+    const std::string prefix = std::string(kGoAroundName) + ".";
+    const std::size_t first = text.find_first_not_of(" \t");
+    return first != std::string::npos && text.compare(first, prefix.size(), prefix) == 0;
+}
+
+SupervisorSetting parse_supervisor_setting(const std::string& text) {
+    return as_supervisor(supervisor_catalog().parse(text));
+}
+
+std::vector<SupervisorSetting> normalise_supervisor_settings(const std::vector<SupervisorSetting>& settings) {
+    return as_supervisor(supervisor_catalog().normalise(as_settings(settings)));
+}
+
+std::string supervisor_setting_text(const SupervisorSetting& s) { return supervisor_catalog().text(as_setting(s)); }
+
+std::string supervisor_settings_text(const std::vector<SupervisorSetting>& settings) {
+    return supervisor_catalog().text(as_settings(settings));
+}
+
+std::vector<SupervisorSetting> parse_supervisor_settings_list(const std::vector<std::string>& items) {
+    return as_supervisor(supervisor_catalog().parse_list(items));
+}
+
+std::string supervisor_param_table_text() { return supervisor_catalog().table_text(kGoAroundName); }
+
+SupervisorPlan supervisor_plan(const std::vector<SupervisorSetting>& settings) {
+    const dock_param_desc_t* desc = nullptr;
+    std::uint32_t count = 0;
+    (void)dock_go_around_param_table(&desc, &count);
+    dock_go_around_params_t p{};
+    (void)dock_go_around_default_params(&p);
+    for (const SupervisorSetting& s : settings) {
+        if (dock_param_table_set(desc, count, &p, s.index, s.value) != DOCK_OK) {
+            throw std::invalid_argument("go-around: a setting libdock refuses");
+        }
+    }
+    if (dock_go_around_validate(&p) != DOCK_OK) throw std::invalid_argument("go-around: settings libdock refuses");
+    SupervisorPlan plan;
+    plan.max_attempts = static_cast<int>(p.max_attempts);
+    plan.standoff_m = static_cast<double>(p.standoff_m);
+    plan.stop_decel_mps2 = static_cast<double>(p.stop_decel_mps2);
+    plan.turn_rate_radps = static_cast<double>(p.turn_rate_radps);
+    return plan;
 }
 
 }  // namespace sil

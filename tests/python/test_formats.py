@@ -52,7 +52,8 @@ def test_the_limits_name_fields_of_the_lcm_type():
         assert set(row["fields"]) <= slots, row
     assert lim["station_estimate"]["field"] in slots
     assert all(s["flag"] in slots for s in lim["sections"])
-    assert lim["schema_version"] == 2 and lim["event"]["max_data_bytes"] == logio.MAX_RESULT_DATA_LENGTH
+    assert lim["schema_version"] == 3 and lim["event"]["max_data_bytes"] == logio.MAX_RESULT_DATA_LENGTH
+    assert lim["against_manifest"]["attempts"]["field"] in slots
 
 
 def test_a_row_of_the_table_is_what_the_reader_applies(monkeypatch):
@@ -74,7 +75,7 @@ def test_ecmascript_end_of_string():
 
 def test_integers_are_written_without_a_fraction():
     assert manifest_problem({**good(), "trials": 2.0}).startswith('"trials" is not an integer')
-    assert manifest_problem({**good(), "result_schema_version": 2.0}).startswith('"result_schema_version" is not 2')
+    assert manifest_problem({**good(), "result_schema_version": 3.0}).startswith('"result_schema_version" is not 3')
 
 
 # --- issue 18, item 12: one reading of a manifest for the tools and dock-sweep ---------------------

@@ -208,14 +208,17 @@ def test_scoring_benchmark_runs_on_a_small_study(tmp_path):
     assert (tmp_path / "b" / "results.lcmlog").is_file()
 
 
-def test_schema1_results_are_refused_by_name(tmp_path):
-    # A real schema 1 event (tests/data/README.md): refused with a message naming the schema,
-    # not reported as damage.
+@pytest.mark.parametrize("schema", [1, 2])
+def test_old_schema_results_are_refused_by_name(tmp_path, schema):
+    # Real schema 1 and schema 2 events (tests/data/README.md): refused with a message naming the
+    # schema, not reported as damage; by the results reader and by the run-log reader.
     here = os.path.dirname(os.path.abspath(__file__))
-    p = os.path.join(here, "..", "data", "results-schema1.events")
-    with pytest.raises(LogError, match="schema 1 RUN_RESULT") as ei:
+    p = os.path.join(here, "..", "data", f"results-schema{schema}.events")
+    with pytest.raises(LogError, match=f"schema {schema} RUN_RESULT.*these tools read schema 3") as ei:
         logio.read_results(p)
     assert ei.value.offset == 0
+    with pytest.raises(LogError, match=f"event 0 is a schema {schema} RUN_RESULT"):
+        logio.read_run_log(p)
 
 
 # --- the reader contract on the shared fixtures (tests/data/contract, also read by test_results_log.cpp)
@@ -292,6 +295,16 @@ def test_manifest_checks_by_format_and_version(tmp_path):
     refused(b"[" * 30000, "nested 30000 levels deep, more than the 16")
     refused(b'{"format": "\xff"}', "not UTF-8")
     refused(b"{not json", r"not valid JSON \(line 1")
+    # the go-around supervisor (docs/go-around.md): only "go-around", its settings with it, not on PIL
+    sup = {**good, "supervisor": "go-around", "supervisor_settings": ["go-around.max_attempts=2"]}
+    (tmp_path / "manifest.json").write_text(json.dumps(sup))
+    assert load_manifest(str(tmp_path))[0]["supervisor"] == "go-around"
+    refused({**sup, "supervisor": "loop"}, '"supervisor" is not "go-around"')
+    refused({**sup, "supervisor_settings": ["pgcc.lookahead_m=3"]}, '"supervisor_settings" is not a list')
+    refused({**sup, "guidance": "pil"}, '"supervisor" in the manifest of a "pil" sweep')
+    refused({**good, "supervisor": "go-around"}, '"supervisor" without "supervisor_settings"')
+    refused({**good, "result_schema_version": 2}, 'result_schema_version 2 .written by an older dock-sweep')
+    refused({**good, "supervisor_settings": []}, '"supervisor_settings" without "supervisor"')
 
 
 def test_cli_one_line_for_a_deeply_nested_manifest(tmp_path):

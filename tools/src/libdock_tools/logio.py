@@ -19,7 +19,8 @@ A results log is read by `read_results` under the reader contract that dock-swee
 - after an invalid event, reading goes on at the next sync word, so the valid events behind a
   damaged one are used; each damaged range is reported as a `LogWarning` naming the file, the byte
   offset and the reason;
-- a log whose first event is not valid is refused (`LogError`), and so is a schema 1 event;
+- a log whose first event is not valid is refused (`LogError`), and so is a schema 1 or schema 2
+  event;
 - an empty file, or one whose only event is torn, has nothing to read (`EmptyLogError`, a
   LogError); a missing file is a `LogError`.
 A run's log (`read_run_log`) is checked for framing by `scan_frames` and read with lcm.EventLog:
@@ -56,9 +57,27 @@ RESULTS_CHANNEL = "RUN_RESULT"
 _LIMITS = formats.result_limits()
 MAX_RESULT_CHANNEL_LENGTH = _LIMITS["event"]["max_channel_bytes"]
 MAX_RESULT_DATA_LENGTH = _LIMITS["event"]["max_data_bytes"]  # a RUN_RESULT event is about 393 bytes
-# LCM fingerprint of the schema 1 layout of dock.run_result_t (before schema 2 recorded the
-# vehicle's {B} pose at each section): such events are refused by name, not reported as damage.
+# The layout version of dock.run_result_t these tools read (lcmtypes/run_result_t.lcm;
+# sil::kRunResultSchemaVersion), from the table.
+RESULT_SCHEMA_VERSION = _LIMITS["schema_version"]
+# LCM fingerprints of the older layouts of dock.run_result_t: schema 1 (before schema 2 recorded
+# the vehicle's {B} pose at each section) and schema 2 (before schema 3 recorded the attempts and
+# the thruster effort). Such events are refused by name, not reported as damage.
 RUN_RESULT_SCHEMA1_FINGERPRINT = bytes.fromhex(_LIMITS["schema1_fingerprint"])
+RUN_RESULT_SCHEMA2_FINGERPRINT = bytes.fromhex(_LIMITS["schema2_fingerprint"])
+_OLD_SCHEMAS = {
+    RUN_RESULT_SCHEMA1_FINGERPRINT: "a schema 1 RUN_RESULT (written by an older libdock, before the entrance recorded "
+                                    "the vehicle's {B} pose)",
+    RUN_RESULT_SCHEMA2_FINGERPRINT: "a schema 2 RUN_RESULT (written by an older libdock, before the run result "
+                                    "recorded its attempts and thruster effort)",
+}
+
+
+def old_schema_text(payload):
+    """The refusal text of a payload in an older run_result_t layout, or None."""
+    what = _OLD_SCHEMAS.get(bytes(payload[:8]))
+    return None if what is None else (f"{what}; these tools read schema {RESULT_SCHEMA_VERSION}: re-run the sweep "
+                                      f"or the run with this version")
 
 # Channel -> generated message type (docs/design.md, lcmtypes/*.lcm).
 CHANNEL_TYPES = {
@@ -242,11 +261,8 @@ def read_events(path, channels=None, index: FrameIndex | None = None):
             dec = decoders.get(ch)
             if dec is None:
                 continue
-            if ch == "RUN_RESULT" and ev.data[:8] == RUN_RESULT_SCHEMA1_FINGERPRINT:
-                raise LogError(path, int(index.offsets[i]),
-                               f"event {i} is a schema 1 RUN_RESULT (written by an older libdock, before the "
-                               f"entrance recorded the vehicle's {{B}} pose); these tools read schema 2: "
-                               f"re-run the sweep or the run with this version")
+            if ch == "RUN_RESULT" and old_schema_text(ev.data) is not None:
+                raise LogError(path, int(index.offsets[i]), f"event {i} is {old_schema_text(ev.data)}")
             try:
                 out[ch].append(dec(ev.data))
             except Exception as exc:  # generated decoders raise ValueError / struct.error
@@ -340,6 +356,7 @@ TRUTH_INFORMATION_SETTING = _LIMITS["station_estimate"]["truth_setting"]
 _METHOD_IDS = {name: mid for mid, name in METHOD_NAMES.items()}
 _ESTIMATE_LIST = ", ".join(_STATION_ESTIMATES[:-1]) + " or " + _STATION_ESTIMATES[-1]
 _AGAINST = _LIMITS["against_manifest"]
+_ATTEMPTS = _AGAINST["attempts"]
 LEVEL1_START_M = _AGAINST["level1_start_perturbation_m"]                   # Level 1 start perturbation [m]
 LEVEL1_HEADING_RAD = _AGAINST["level1_heading_perturbation_deg"] * math.pi / 180.0  # and heading [rad]
 
@@ -397,6 +414,19 @@ def check_result_fields(r) -> str:
 
 def _wrap_pi(a):
     return math.atan2(math.sin(a), math.cos(a))
+
+
+def supervisor_max_attempts(manifest) -> int:
+    """Most approaches a run of the manifest may make (formats/run_result_limits.json,
+    against_manifest.attempts): without a supervisor the table's count, else its max_attempts (its
+    setting, or the table's copy of the go-around row's default)."""
+    if "supervisor" not in manifest:
+        return _ATTEMPTS["without_supervisor"]
+    prefix = _ATTEMPTS["supervisor_setting"] + "="
+    for s in manifest.get("supervisor_settings", []):
+        if s.startswith(prefix):
+            return int(float(s[len(prefix):]))
+    return _ATTEMPTS["supervisor_default"]
 
 
 def format_number(v) -> str:
@@ -457,6 +487,9 @@ def check_result_against(r, manifest) -> str:
     estimate = _LEVEL1_ESTIMATE if truth else manifest["station_estimate"]
     if r.station_estimate != estimate:
         return f"run {key} has station estimate '{printable(r.station_estimate)}', the manifest '{estimate}'"
+    most = supervisor_max_attempts(manifest)
+    if r.attempts > most:
+        return f"run {key} " + _ATTEMPTS["message"].replace("{value}", str(r.attempts)).replace("{most}", str(most))
     # a run carries its own method's rows and every row of the bench's tables (sensors, navigation,
     # station), in the manifest's order (sil::make_run_spec)
     prefix = _METHOD_NAMES[r.method_id] + "."
@@ -489,7 +522,7 @@ class ResultsScan:
 
 def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
     """The reader contract on the bytes of a results log (see the module comment). Raises LogError
-    for a schema 1 event."""
+    for a schema 1 or schema 2 event."""
     size = len(data)
     scan = ResultsScan([], [], [], [], size)
     unpack = _HEADER.unpack_from
@@ -520,10 +553,8 @@ def scan_results_bytes(data: bytes, path, manifest=None) -> ResultsScan:
                     problem = f"event on channel '{printable(channel)}', not {RESULTS_CHANNEL}"
                 else:
                     payload = data[pos + HEADER_SIZE + chlen:pos + total]
-                    if payload[:8] == RUN_RESULT_SCHEMA1_FINGERPRINT:
-                        raise LogError(path, pos, "a schema 1 RUN_RESULT (written by an older libdock, before the "
-                                                  "entrance recorded the vehicle's {B} pose); these tools read "
-                                                  "schema 2: re-run the sweep or the run with this version")
+                    if old_schema_text(payload) is not None:
+                        raise LogError(path, pos, old_schema_text(payload))
                     try:
                         r = decode(payload)
                         exact = _RR_EMPTY_LEN + sum(len(getattr(r, f).encode("utf-8")) for f in _RR_STRINGS) == dlen
@@ -557,7 +588,7 @@ def read_results(path, manifest=None) -> tuple[np.ndarray, FrameIndex]:
     """Reads a results log under the reader contract into a structured array with the fields of
     dock.run_result_t (valid events only, file order). manifest: the sweep's manifest (sweep.load_manifest)
     to check each run against, or None. Raises LogError for a file that cannot be used (missing,
-    empty, first event not valid, schema 1); warns (LogWarning) for each damaged range left out."""
+    empty, first event not valid, schema 1 or 2); warns (LogWarning) for each damaged range left out."""
     path = os.fspath(path)
     data = _read_bytes(path)
     if not data:
