@@ -86,8 +86,10 @@ def parse_payload(p):
     return (vals, spans) if pos == len(p) else (None, None)
 
 
+# The suite's own copy of libdock's method table (ids and names, libdock/include/libdock/dock_law.h), kept
+# apart from the readers' so that a reader that takes a wrong table fails here.
 METHODS = {1: b"pure-pursuit", 2: b"pgcc", 3: b"cross-track", 4: b"fuzzy", 5: b"touchdown", 6: b"sideslip",
-           7: b"sliding-path"}
+           7: b"sliding-path", 8: b"alos-entry"}
 OUTCOMES = {0: b"docked", 1: b"missed", 2: b"timeout", 3: b"stuck", 4: b"diverged", 5: b"guidance_fault",
             6: b"vehicle_lost", 7: b"link_fault"}
 
