@@ -430,3 +430,23 @@ def test_scheduler_killed_mid_sweep_is_one_line_and_its_own_code(reference, clus
     r = run(dock_sweep_cmd(out, *REQUEST, "--quiet"))
     assert r.returncode == 0, r.stderr
     assert load_results(out / "results.lcmlog") == ref
+
+
+# A region study (docs/regions.md) is a request kind of the same engine: the Dask driver runs it
+# unchanged. Level 1 and 3, hold, currents (0, 0) and (0, 0.3), 3 offsets x 2 headings: 24 runs.
+REGION = ["--kind", "entrance-region", "--levels", "1,3", "--grid-u", "0", "--grid-v", "0,0.3",
+          "--start-offsets", "-0.5:0.5:0.5", "--start-headings", "-10,10"]
+
+
+@needs_dock_sweep
+def test_region_study_gives_dock_sweeps_result_set(tmp_path):
+    ref_dir = tmp_path / "ref"
+    r = run(dock_sweep_cmd(ref_dir, *REGION, "--jobs", "2", "--quiet"))
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "dask"
+    r = run(driver_cmd(out, *REGION))
+    assert r.returncode == 0, r.stderr
+    ref = load_results(ref_dir / "results.lcmlog")
+    assert len(ref) == 24 and load_results(out / "results.lcmlog") == ref
+    assert (out / "manifest.json").read_bytes() == (ref_dir / "manifest.json").read_bytes()
+    assert sorted({k[3] for k in ref}) == list(range(6))  # trial = start index (6 states, one trial each)
