@@ -112,3 +112,14 @@ def test_cli_wrong_pair_is_exit_2(tmp_path, capsys):
     b, g = _pair(tmp_path)
     assert cli.main(["go-around", g, b]) == 2
     assert "give the sweep without it first" in capsys.readouterr().err
+
+
+def test_report_section(tmp_path):
+    # dock-tools report SWEEP --go-around SINGLE GA: the comparison's table in the report (docs/regions.md)
+    bare, ga = _pair(tmp_path)
+    out = tmp_path / "rep"
+    assert cli.main(["report", bare, "--go-around", bare, ga, "--out", str(out)]) == 0
+    html = open(out / "index.html", encoding="utf-8").read()
+    assert "The go-around supervisor against the single attempt" in html
+    # pure-pursuit, 9 runs: 6 docked without, 9 with; 3 went around, all docked; attempts (6 + 9) / 9
+    assert "<td>pure-pursuit</td><td>9</td>" in html and "<td>3 (3)</td><td>1.67</td>" in html
