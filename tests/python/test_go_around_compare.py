@@ -106,6 +106,10 @@ def test_trace_run_log(tmp_path, capsys):
                                           (400, 1, 0, -0.5)])
     assert supervisor.trace_run_log(tmp_path / "logs" / "b.lcmlog").contact_samples == 1
     assert cli.main(["go-around", b, g, "--logs", str(p.parent)]) == 1
+    out = capsys.readouterr().out
+    assert "contact while going around in 1;" in out
+    assert "contact while going around: b.lcmlog: 1 plant samples" in out
+    assert "a.lcmlog" not in out
 
 
 def test_cli_wrong_pair_is_exit_2(tmp_path, capsys):

@@ -127,13 +127,16 @@ def cmd_go_around(args):
     if args.logs:
         import glob
         paths = sorted(glob.glob(os.path.join(args.logs, "*.lcmlog")))
-        traces = [supervisor.trace_run_log(p) for p in paths]
-        went = [t for t in traces if t.approaches > 1]
-        touching = sum(t.contact_samples > 0 for t in went)
-        nose = max((t.nose_max_going_around_m for t in went), default=float("nan"))
-        print(f"\nrun logs read: {len(paths)}, {len(went)} went around; contact while going around in {touching}; "
+        traces = [(p, supervisor.trace_run_log(p)) for p in paths]
+        went = [(p, t) for p, t in traces if t.approaches > 1]
+        touched = [(p, t) for p, t in went if t.contact_samples > 0]
+        nose = max((t.nose_max_going_around_m for _, t in went), default=float("nan"))
+        print(f"\nrun logs read: {len(paths)}, {len(went)} went around; contact while going around in {len(touched)}; "
               f"largest nose x while going around {nose:.2f} m (mouth plane at {supervisor.MOUTH_X_M} m)")
-        if touching:
+        for p, t in touched:
+            print(f"  contact while going around: {os.path.basename(p)}: {t.contact_samples} plant samples "
+                  f"(of {t.contact_samples_total} in contact over the run), {t.approaches} approaches")
+        if touched:
             return 1
     return 0
 
