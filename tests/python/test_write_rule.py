@@ -165,3 +165,56 @@ def test_bench_keep_refuses_links_and_rewrites_its_own(tmp_path, capsys):
     d = tmp_path / "own"
     assert synth.write_sweep_dir(str(d), **small) == 1
     assert synth.write_sweep_dir(str(d), **small) == 1   # over its own synthetic sweep
+
+
+def _sensitivity_study(tmp_path):
+    """A one-level sensitivity study of two rows, both run (test_sensitivity's hand-made sweeps)."""
+    from libdock_tools import sensitivity
+    from libdock_tools.sensitivity import Row
+    from test_sensitivity import _row_sweep
+    rows = [Row("default", "reference", 1.0, "every default"), Row("a-x3", "a", 3.0, "a x3", ["x.y=3"])]
+    d = str(tmp_path / "study")
+    sensitivity.prepare(d, sensitivity.study_json([2], "-0.1:0.1:0.1", 1, rows))
+    _row_sweep(os.path.join(d, "L2", "default"), 2, 0.0)
+    _row_sweep(os.path.join(d, "L2", "a-x3"), 2, 0.2)
+    return d
+
+
+@pytest.mark.parametrize("name", ["tables/sensitivity_level2.md", "tables/sensitivity_level2.csv",
+                                  "figures/sensitivity_level2.png", "index.html"])
+@pytest.mark.parametrize("plant", ["link-to-log", "hard-link-of-log", "hard-link-of-study"])
+def test_sensitivity_report_refuses_every_output_path(tmp_path, capsys, name, plant):
+    d = _sensitivity_study(tmp_path)
+    out = tmp_path / "rep"
+    target = out / name
+    os.makedirs(target.parent, exist_ok=True)
+    log = os.path.join(d, "L2", "default", "results.lcmlog")
+    if plant == "link-to-log":
+        os.symlink(log, target)
+    elif plant == "hard-link-of-log":
+        os.link(log, target)
+    else:
+        os.link(os.path.join(d, "study.json"), target)
+    before, before_out = _tree(d), _tree(str(out))
+    rc, err = _run(capsys, "report", d, "--out", str(out))
+    assert rc == 2, err
+    assert err.count("\n") == 1 and err.startswith("dock-tools: error: ") and name in err, err
+    assert ("symbolic link" in err) if plant.startswith("link") else ("inputs" in err), err
+    assert _tree(d) == before and _tree(str(out)) == before_out  # nothing written, nothing changed
+    os.unlink(target)
+    rc, err = _run(capsys, "report", d, "--out", str(out))
+    assert rc == 0, err
+    assert os.path.getsize(out / "figures" / "sensitivity_level2.png") > 1000
+
+
+def test_sensitivity_study_file_is_not_written_through_a_link(tmp_path):
+    from libdock_tools import safe_write, sensitivity
+    from libdock_tools.sensitivity import Row
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep")
+    d = tmp_path / "study"
+    d.mkdir()
+    os.symlink(victim, d / "study.json")
+    with pytest.raises((safe_write.OutputRefused, sensitivity.StudyError)):
+        sensitivity.prepare(str(d), sensitivity.study_json([2], "protocol", 1, [Row("default", "reference", 1.0, "x")]))
+    assert victim.read_text() == "keep"

@@ -28,6 +28,7 @@ import math
 import os
 from dataclasses import asdict, dataclass, field
 
+from . import safe_write
 from .constants import METHOD_NAMES
 
 STUDY_FORMAT = "libdock-sensitivity-study"
@@ -263,9 +264,10 @@ def csv_level(level, rows, methods):
     return buf.getvalue()
 
 
-def figure_level(level, rows, methods, path):
+def figure_level(level, rows, methods, out, png_name):
     """One panel per source that has multiples (x0 .. x10 or x0.5 .. x2): score against the
-    multiplier, one line per law; the default row is every panel's x1."""
+    multiplier, one line per law; the default row is every panel's x1. Written as the PNG
+    `png_name` of the safe_write.OutputDir `out`; returns its path, or None when no panel has data."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -304,31 +306,42 @@ def figure_level(level, rows, methods, path):
     fig.suptitle(f"Level {level}: score against each error source's multiplier (others at their defaults)",
                  fontsize=10)
     fig.tight_layout(rect=(0, 0.06, 1, 0.96))
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    from .plots import save_png
+    return save_png(fig, out, png_name, dpi=110)
+
+
+def study_inputs(study_dir, study):
+    """The files a study's outputs are made from (study.json, each row's manifest and results log
+    that exist): the write rule never writes over one of them (safe_write)."""
+    out = [os.path.join(study_dir, STUDY_FILE)]
+    for level in study["levels"]:
+        for row in study["rows"]:
+            for name in ("manifest.json", "results.lcmlog"):
+                out.append(os.path.join(row_dir(study_dir, level, row), name))
+    return [p for p in out if os.path.exists(p)]
 
 
 def write_outputs(study_dir, study, out_dir=None, reading="survey"):
-    """Writes tables/sensitivity_level<L>.md/.csv and figures/sensitivity_level<L>.png; returns
-    {"tables": [...], "figures": {level: path}, "markdown": {level: text}}."""
+    """Writes tables/sensitivity_level<L>.md/.csv and figures/sensitivity_level<L>.png under the
+    write rule (every name checked before the first is written; safe_write.OutputRefused names a
+    refused path); returns {"tables": [...], "figures": {level: path}, "markdown": {level: text}}."""
     out_dir = out_dir or study_dir
     methods = list(study["methods"])
     got = collect(study_dir, study, reading)
+    inputs = study_inputs(study_dir, study)
     res = {"tables": [], "figures": {}, "markdown": {}}
-    os.makedirs(os.path.join(out_dir, "tables"), exist_ok=True)
-    for level, rows in got.items():
-        md = markdown_level(level, rows, methods)
-        res["markdown"][level] = md
-        for ext, text in (("md", md), ("csv", csv_level(level, rows, methods))):
-            p = os.path.join(out_dir, "tables", f"sensitivity_level{level}.{ext}")
-            with open(p, "w", encoding="utf-8") as fh:
-                fh.write(text)
-            res["tables"].append(p)
-        fig = figure_level(level, rows, methods, os.path.join(out_dir, "figures", f"sensitivity_level{level}.png"))
-        if fig:
-            res["figures"][level] = fig
+    with safe_write.output_dir(os.path.join(out_dir, "tables"), inputs) as tables_dir, \
+            safe_write.output_dir(os.path.join(out_dir, "figures"), inputs) as figures_dir:
+        tables_dir.check_all([f"sensitivity_level{level}.{ext}" for level in got for ext in ("md", "csv")])
+        figures_dir.check_all([f"sensitivity_level{level}.png" for level in got])
+        for level, rows in got.items():
+            md = markdown_level(level, rows, methods)
+            res["markdown"][level] = md
+            for ext, text in (("md", md), ("csv", csv_level(level, rows, methods))):
+                res["tables"].append(tables_dir.write_text(f"sensitivity_level{level}.{ext}", text))
+            fig = figure_level(level, rows, methods, figures_dir, f"sensitivity_level{level}.png")
+            if fig:
+                res["figures"][level] = fig
     return res
 
 
@@ -350,10 +363,7 @@ def prepare(study_dir, study):
             raise StudyError(f"{p}: describes a study of levels {', '.join(str(x) for x in old['levels'])}; "
                              f"use another --out directory for others")
         return
-    tmp = p + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    os.replace(tmp, p)
+    safe_write.write_text(p, text)
 
 
 def select_rows(rows, names):
@@ -396,7 +406,7 @@ def run(opts):
         return ds.EXIT_OK
     try:
         prepare(opts.out, study)
-    except (StudyError, OSError) as exc:
+    except (StudyError, OSError, safe_write.OutputRefused) as exc:
         ds.say(f"{PROGRAM}: {exc}")
         return ds.EXIT_DIRECTORY
     study = load_study(opts.out)
@@ -427,7 +437,11 @@ def run(opts):
         return ds.EXIT_CLUSTER
     finally:
         ds._close(client, cluster)
-    res = write_outputs(opts.out, study)
+    try:
+        res = write_outputs(opts.out, study)
+    except safe_write.OutputRefused as exc:  # the sweeps are kept; the tables can be written again
+        ds.say(f"{PROGRAM}: {exc}")
+        return ds.EXIT_DIRECTORY
     for p in res["tables"]:
         if p.endswith(".md"):
             ds.say(f"wrote {p}")
@@ -439,7 +453,8 @@ def write_report(study_dir, out_dir, reading="survey"):
     import datetime as _dt
     from .report import _environment
     study = load_study(study_dir)
-    os.makedirs(out_dir, exist_ok=True)
+    with safe_write.output_dir(out_dir, study_inputs(study_dir, study)) as od:
+        od.check("index.html")  # refused before the tables and figures are written
     res = write_outputs(study_dir, study, out_dir, reading)
     methods = list(study["methods"])
     got = collect(study_dir, study, reading)
@@ -472,7 +487,4 @@ def write_report(study_dir, out_dir, reading="survey"):
         "table_files": [os.path.relpath(p, out_dir) for p in res["tables"]],
     }
     html = _environment().get_template("study.html.j2").render(**context)
-    path = os.path.join(out_dir, "index.html")
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(html)
-    return path
+    return safe_write.write_text(os.path.join(out_dir, "index.html"), html, study_inputs(study_dir, study))
