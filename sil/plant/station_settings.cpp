@@ -32,7 +32,8 @@ SettingTable station_setting_table() {
     r.max_value = 5.0;
     r.default_value = StationParams{}.mouth_radius_m;
     r.source = "assumption: phi_dock = 1.0 m, with the mouth plane 0.7 m in front of the centre g <= 0 exactly "
-               "outside the rim (Fig. 15 not available); the throat (0.16 m) and the mouth plane stay";
+               "outside the rim in the nose reading, not in the survey reading (docs/regions.md; Fig. 15 not "
+               "available); the throat (0.16 m) and the mouth plane stay";
     t.rows.push_back(r);
     t.check = [](const SettingValues& values) {
         try {
