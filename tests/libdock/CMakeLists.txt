@@ -22,7 +22,7 @@ foreach(_law IN LISTS _test_laws)
     message(FATAL_ERROR "tests/libdock: the law ${_law} of DOCK_LAWS has no suite test_${_law}.c")
   endif()
 endforeach()
-foreach(_t common angle pid pid_limits ilos hysteresis fuzzy_tables ${_test_laws} params dock_law law_contract api_errors
+foreach(_t common angle pid pid_limits ilos hysteresis fuzzy_tables ${_test_laws} sideslip_final params dock_law law_contract api_errors
            closed_loop go_around)
   libdock_add_check_test(test_${_t} test_${_t}.c)
 endforeach()
