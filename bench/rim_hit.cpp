@@ -26,7 +26,7 @@ double speed(const sil::PlantTruth& t)
                      t.nu_ground[2] * t.nu_ground[2]);
 }
 
-// Heave setpoint holding z = 0 (net buoyancy 5.5 N feed-forward + PD), as in tests/sil/test_plant.cpp.
+// Heave setpoint holding z = 0 (net buoyancy 5.5 N feed-forward + PD), as in tests/sil/plant_fixtures.hpp.
 double depth_hold(const sil::PlantTruth& t)
 {
     const double s = 0.2343 - 2.0 * t.pos_m[2] - 2.0 * t.nu_ground[2];

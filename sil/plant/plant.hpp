@@ -53,7 +53,7 @@ std::mutex& ode_trimesh_mutex();
 /// One step of a body without joints, done on the body directly with the arithmetic ODE 0.16's
 /// dWorldQuickStep and dWorldStep use for such a body (their velocity update, then dxStepBody's
 /// position and infinitesimal quaternion update; docs/plant.md, "Speed"): the same state bit for bit
-/// (test_plant compares it with both steppers), without the world's island search, step-memory
+/// (test_plant_step compares it with both steppers), without the world's island search, step-memory
 /// arena and threading job list, which cost about 3,000 instructions per step for one body.
 class FreeBodyStepper {
   public:
