@@ -1,8 +1,11 @@
-# Check suites of the vehicle side: low-level control, the loop (sil::run_one), the ALOS entry law
-# in the closed loop (test_alos_entry_run) and the dock-sim command line (the real binary, run from
-# ctest), plus a Python read-back of its log.
+# Check suites of the vehicle side: low-level control, the loop (sil::run_one: its runs, test_run; its
+# event log, test_run_log; its rules without a run, test_run_rules), the ALOS entry law in the closed
+# loop (test_alos_entry_run) and the dock-sim command line (the real binary, run from ctest), plus a
+# Python read-back of its log.
 sil_add_check_test(test_control "${CMAKE_CURRENT_LIST_DIR}/test_control.cpp")
 sil_add_check_test(test_run "${CMAKE_CURRENT_LIST_DIR}/test_run.cpp")
+sil_add_check_test(test_run_log "${CMAKE_CURRENT_LIST_DIR}/test_run_log.cpp")
+sil_add_check_test(test_run_rules "${CMAKE_CURRENT_LIST_DIR}/test_run_rules.cpp")
 sil_add_check_test(test_bus "${CMAKE_CURRENT_LIST_DIR}/test_bus.cpp")
 sil_add_check_test(test_lcm_link "${CMAKE_CURRENT_LIST_DIR}/test_lcm_link.cpp")
 sil_add_check_test(test_guidance "${CMAKE_CURRENT_LIST_DIR}/test_guidance.cpp")
