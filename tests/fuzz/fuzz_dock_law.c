@@ -1,5 +1,6 @@
 /**
- * libFuzzer target over every guidance law's step, through the dispatcher (libdock/dock_law.h).
+ * libFuzzer target over every guidance law's step, through the dispatcher (libdock/dock_law.h),
+ * and over the go-around supervisor (libdock/go_around.h) wrapping the same law.
  *
  * The fuzz input is decoded as:
  *   byte 0      method: LIBDOCK_FUZZ_METHOD (a method name or id, read once at start) forces it;
@@ -11,15 +12,24 @@
  *               struct (its size from the table of the laws) from raw input bytes;
  *   byte 2      time step: one of 8 steps in (0, 10] s, or a fuzzed value;
  *   then ops    (% 16) 0 reset, 1 re-init, 2 dock_law_param_set of a fuzzed row and value,
- *               3-15 a step whose 9 input fields are each a realistic value, a special value
- *               (NaN, +-Inf, +-0, FLT_MAX, denormals, huge, limits) or raw bits.
- * Aborts (a libFuzzer crash) when, after any step:
+ *               3-12 a step whose 9 input fields are each a realistic value, a special value
+ *               (NaN, +-Inf, +-0, FLT_MAX, denormals, huge, limits) or raw bits;
+ *               the supervisor (its params start at the defaults, its state initialised with them):
+ *               13 a fuzzed value written into a fuzzed row of its params (past the row check),
+ *               14 its re-init, 15 a supervised step (dock_go_around_step on the law's state and
+ *               params) with a fuzzed input as in 3-12.
+ * Aborts (a libFuzzer crash) when, after any step (the law's or the supervised one):
  *   - the status is not one of the dock_status_t values;
  *   - an output is NaN or Inf, or the heading reference is outside [-pi, pi];
  *   - the output mode is not a dock_mode_t value;
- *   - an error status comes without DOCK_FLAG_INPUT_INVALID, or changes any byte of the state;
+ *   - an error status comes without DOCK_FLAG_INPUT_INVALID, or changes any byte of the state
+ *     (a supervised step: the supervisor's state, and the law's but where go_around.h allows it,
+ *     a step begun in OUTBOUND that reset the law at the stand-off point);
+ *   - a supervised step that drives itself (DOCK_FLAG_GO_AROUND) asks for astern surge;
  * or after a param_set: it wrote the params while returning an error, or dock_law_validate and
- * dock_law_param_check disagree, or the row they name is not a row of the table.
+ * dock_law_param_check disagree, or the row they name is not a row of the table; or after a
+ * supervisor row write: dock_go_around_validate and dock_go_around_param_check disagree, or the
+ * row named is not a row of the supervisor's table.
  * ASan and UBSan (-fno-sanitize-recover) turn memory errors and undefined behaviour into crashes.
  */
 #include <float.h>
@@ -33,6 +43,7 @@
 #include "libdock/dock_angle.h"
 #include "libdock/dock_law.h"
 #include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -133,7 +144,8 @@ static int mode_known(int32_t mode)
            ((mode >= DOCK_MODE_SS_CROSS_TRACK) && (mode <= DOCK_MODE_SS_FINAL)) ||
            ((mode >= DOCK_MODE_SP_APPROACH) && (mode <= DOCK_MODE_SP_SLIDE_SRG)) ||
            ((mode > DOCK_MODE_FUZZY_SECTION_BASE) && (mode <= DOCK_MODE_FUZZY_SECTION_BASE + 15)) ||
-           (mode == DOCK_MODE_AE_APPROACH) || (mode == DOCK_MODE_AE_INSIDE);
+           (mode == DOCK_MODE_AE_APPROACH) || (mode == DOCK_MODE_AE_INSIDE) ||
+           ((mode >= DOCK_MODE_GA_STOP) && (mode <= DOCK_MODE_GA_OUTBOUND));
 }
 
 static void fail(const char *what, int method, int step, dock_status_t st, const dock_input_t *in,
@@ -253,7 +265,27 @@ static void op_param_set(reader_t *r, dock_law_params_t *params, int method, int
     }
 }
 
-/* ops 3-15: one step with a fuzzed input, then the checks of the file comment. */
+/* The checks of every step's output and status (file comment). */
+static void check_step(int method, int n_op, dock_status_t st, const dock_input_t *in, const dock_output_t *out)
+{
+    if (!status_known(st)) {
+        fail("status outside dock_status_t", method, n_op, st, in, out);
+    }
+    if (!isfinite(out->heading_ref_rad) || !isfinite(out->surge_ref_mps)) {
+        fail("non-finite output", method, n_op, st, in, out);
+    }
+    if (fabsf(out->heading_ref_rad) > DOCK_PI_F) {
+        fail("heading reference outside [-pi, pi]", method, n_op, st, in, out);
+    }
+    if (!mode_known(out->mode)) {
+        fail("output mode is not a dock_mode_t", method, n_op, st, in, out);
+    }
+    if ((st != DOCK_OK) && ((out->flags & DOCK_FLAG_INPUT_INVALID) == 0u)) {
+        fail("error status without DOCK_FLAG_INPUT_INVALID", method, n_op, st, in, out);
+    }
+}
+
+/* ops 3-12: one step with a fuzzed input, then the checks of the file comment. */
 static void op_step(reader_t *r, dock_law_state_t *state, const dock_law_params_t *params, int method, int n_op)
 {
     dock_input_t in = rd_input(r);
@@ -263,23 +295,69 @@ static void op_step(reader_t *r, dock_law_state_t *state, const dock_law_params_
     memcpy(&before, state, sizeof before);
     memset(&out, 0x7f, sizeof out); /* garbage: the step must write every field */
     st = dock_law_step(state, params, &in, &out);
-    if (!status_known(st)) {
-        fail("status outside dock_status_t", method, n_op, st, &in, &out);
-    }
-    if (!isfinite(out.heading_ref_rad) || !isfinite(out.surge_ref_mps)) {
-        fail("non-finite output", method, n_op, st, &in, &out);
-    }
-    if (fabsf(out.heading_ref_rad) > DOCK_PI_F) {
-        fail("heading reference outside [-pi, pi]", method, n_op, st, &in, &out);
-    }
-    if (!mode_known(out.mode)) {
-        fail("output mode is not a dock_mode_t", method, n_op, st, &in, &out);
-    }
-    if ((st != DOCK_OK) && ((out.flags & DOCK_FLAG_INPUT_INVALID) == 0u)) {
-        fail("error status without DOCK_FLAG_INPUT_INVALID", method, n_op, st, &in, &out);
-    }
+    check_step(method, n_op, st, &in, &out);
     if ((st != DOCK_OK) && (memcmp(&before, state, sizeof before) != 0)) {
         fail("error status but the state changed", method, n_op, st, &in, &out);
+    }
+}
+
+/* The supervisor of a run: its params, its state. */
+typedef struct {
+    dock_go_around_params_t params;
+    dock_go_around_state_t state;
+} fuzz_supervisor_t;
+
+/* op 13: a fuzzed value into a fuzzed row of the supervisor's params (every row a float), then the
+ * checks of the file comment. */
+static void op_supervisor_row(reader_t *r, fuzz_supervisor_t *sup, int method, int n_op)
+{
+    const dock_param_desc_t *rows = NULL;
+    uint32_t count = 0u;
+    int32_t bad = -2;
+    dock_status_t chk;
+    dock_input_t z;
+    dock_output_t o;
+    memset(&z, 0, sizeof z);
+    memset(&o, 0, sizeof o);
+    if ((dock_go_around_param_table(&rows, &count) != DOCK_OK) || (count == 0u)) {
+        fail("the supervisor has no parameter table", method, n_op, DOCK_E_NULL, &z, &o);
+    } else {
+        const dock_param_desc_t *row = &rows[(size_t)rd_u8(r) % count];
+        const float v = rd_value(r, row->default_value, 10.0f);
+        memcpy((unsigned char *)&sup->params + row->offset, &v, sizeof v);
+        chk = dock_go_around_param_check(&sup->params, &bad);
+        if (!status_known(chk) || (dock_go_around_validate(&sup->params) != chk)) {
+            fail("dock_go_around_validate and dock_go_around_param_check disagree", method, n_op, chk, &z, &o);
+        }
+        if ((bad < -1) || ((bad >= 0) && (((uint32_t)bad >= count) || (chk == DOCK_OK)))) {
+            fail("dock_go_around_param_check named a row outside its table (or on success)", method, n_op, chk, &z, &o);
+        }
+    }
+}
+
+/* op 15: one supervised step with a fuzzed input, then the checks of the file comment. */
+static void op_supervised_step(reader_t *r, fuzz_supervisor_t *sup, dock_law_state_t *law_state,
+                               const dock_law_params_t *params, int method, int n_op)
+{
+    dock_input_t in = rd_input(r);
+    dock_output_t out;
+    dock_go_around_state_t sup_before;
+    dock_law_state_t law_before;
+    dock_status_t st;
+    memcpy(&sup_before, &sup->state, sizeof sup_before);
+    memcpy(&law_before, law_state, sizeof law_before);
+    memset(&out, 0x7f, sizeof out);
+    st = dock_go_around_step(&sup->state, &sup->params, law_state, params, &in, &out);
+    check_step(method, n_op, st, &in, &out);
+    if ((st != DOCK_OK) && (memcmp(&sup_before, &sup->state, sizeof sup_before) != 0)) {
+        fail("supervised step: error status but the supervisor's state changed", method, n_op, st, &in, &out);
+    }
+    if ((st != DOCK_OK) && (sup_before.phase != (int32_t)DOCK_GO_AROUND_OUTBOUND) &&
+        (memcmp(&law_before, law_state, sizeof law_before) != 0)) {
+        fail("supervised step: error status but the law's state changed", method, n_op, st, &in, &out);
+    }
+    if ((st == DOCK_OK) && ((out.flags & DOCK_FLAG_GO_AROUND) != 0u) && !(out.surge_ref_mps >= 0.0f)) {
+        fail("supervised step: astern surge while the supervisor drives", method, n_op, st, &in, &out);
     }
 }
 
@@ -289,6 +367,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     reader_t r = {data, size, 0u};
     dock_law_params_t params;
     dock_law_state_t state;
+    fuzz_supervisor_t sup;
     int n_ops = 0;
     const uint8_t b0 = rd_u8(&r);
     const int method = (g_forced_method != 0) ? g_forced_method : (int)(b0 % (uint8_t)(DOCK_METHOD_COUNT + 2));
@@ -298,6 +377,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fuzz_params(&r, method, pmode, dt_s, &params);
     memset(&state, 0, sizeof state);
     (void)dock_law_init(&state, &params);
+    (void)dock_go_around_default_params(&sup.params);
+    memset(&sup.state, 0, sizeof sup.state);
+    (void)dock_go_around_init(&sup.state, &sup.params);
     while ((r.pos < r.size) && (n_ops < 2000)) {
         const uint8_t op = (uint8_t)(rd_u8(&r) % 16u);
         n_ops++;
@@ -314,6 +396,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             (void)dock_law_init(&state, &params);
         } else if (op == 2u) {
             op_param_set(&r, &params, method, n_ops);
+        } else if (op == 13u) {
+            op_supervisor_row(&r, &sup, method, n_ops);
+        } else if (op == 14u) {
+            (void)dock_go_around_init(&sup.state, &sup.params);
+        } else if (op == 15u) {
+            op_supervised_step(&r, &sup, &state, &params, method, n_ops);
         } else {
             op_step(&r, &state, &params, method, n_ops);
         }

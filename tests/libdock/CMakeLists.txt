@@ -14,7 +14,8 @@ endfunction()
 # One suite per module: the shared modules, every law of the table of the laws (DOCK_LAWS,
 # libdock/cmake/LibdockLaws.cmake: each law must have its tests/libdock/test_<law>.c), then the
 # system-level suites: the dispatcher, the contract every law keeps (run over every method id), every
-# public function's error paths, the closed-loop test.
+# public function's error paths, the closed-loop test; the go-around supervisor and its contract (the
+# law contract through the supervisor wrapping every method id).
 include("${PROJECT_SOURCE_DIR}/libdock/cmake/LibdockLaws.cmake")
 libdock_read_laws("${PROJECT_SOURCE_DIR}/libdock/include/libdock/dock_law.h" _test_laws _test_law_names)
 foreach(_law IN LISTS _test_laws)
@@ -23,7 +24,8 @@ foreach(_law IN LISTS _test_laws)
   endif()
 endforeach()
 foreach(_t common angle pid ilos hysteresis fuzzy_tables ${_test_laws} params dock_law law_contract api_errors
-           closed_loop go_around)
+           closed_loop go_around
+           go_around_contract)
   libdock_add_check_test(test_${_t} test_${_t}.c)
 endforeach()
 target_include_directories(test_closed_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -3,7 +3,9 @@
  * @brief The pieces of the law contract suite (test_law_contract.c): what the headers say about
  *        each law (markers, modes, input limits), the probes of input fields and parameter rows,
  *        the safe-output check, two recorded docking runs per law and the injection of rejected
- *        steps along them. Header-only, test code only; include it in that one suite.
+ *        steps along them. Header-only, test code only; included by the law contract suite and by
+ *        the supervisor's (test_go_around_contract.c, which defines LAW_CONTRACT_NO_LAW_INJECTION:
+ *        it injects through dock_go_around_step).
  */
 #ifndef LIBDOCK_TESTS_LAW_CONTRACT_UTIL_H
 #define LIBDOCK_TESTS_LAW_CONTRACT_UTIL_H
@@ -220,6 +222,7 @@ static int inject_at(const run_t *run, int k)
            ((run->out[k - 1].flags & DOCK_FLAG_MODE_CHANGED) != 0u);
 }
 
+#ifndef LAW_CONTRACT_NO_LAW_INJECTION /* a suite that injects through another entry point leaves it out */
 /* At one step of a run: every input field x every probe, and every parameter row x every probe.
  * Each rejected step must leave the state's bytes as they were; each accepted limit is stepped on
  * a copy of the state. */
@@ -283,5 +286,6 @@ static int inject_bad_steps(dock_method_t m, dock_law_state_t *s, const dock_law
     }
     return n_bad;
 }
+#endif /* LAW_CONTRACT_NO_LAW_INJECTION */
 
 #endif /* LIBDOCK_TESTS_LAW_CONTRACT_UTIL_H */
