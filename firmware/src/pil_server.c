@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 
 static uint32_t reply(pil_server_t *s, uint8_t type, uint16_t seq, const uint8_t *payload, uint32_t len)
 {
@@ -54,28 +55,45 @@ static uint32_t on_hello(pil_server_t *s, const pil_frame_t *f)
     return n;
 }
 
-/* The CONFIG payload's shape: length, pair count = the law's table size, every index once.
- * Returns PIL_ERR_NONE or the error code; *table and *count describe the law. */
-static uint16_t config_shape(const pil_frame_t *f, const dock_param_desc_t **table, uint32_t *count)
+/* The pairs' shape of a CONFIG or SUPERVISOR payload (u8 id, u8 n, n pairs): the length. */
+static int pairs_length_ok(const pil_frame_t *f)
+{
+    return f->len >= PIL_LEN_CONFIG_HEAD && (f->len - PIL_LEN_CONFIG_HEAD) % PIL_LEN_CONFIG_PAIR == 0u &&
+           (uint32_t)f->payload[1] == (f->len - PIL_LEN_CONFIG_HEAD) / PIL_LEN_CONFIG_PAIR;
+}
+
+/* Every index of a table of count rows exactly once among the payload's pairs. */
+static uint16_t pairs_cover(const pil_frame_t *f, uint32_t count)
 {
     uint16_t err = PIL_ERR_NONE;
     uint64_t seen = 0u;
     uint32_t i;
-    if (f->len < PIL_LEN_CONFIG_HEAD || (f->len - PIL_LEN_CONFIG_HEAD) % PIL_LEN_CONFIG_PAIR != 0u ||
-        (uint32_t)f->payload[1] != (f->len - PIL_LEN_CONFIG_HEAD) / PIL_LEN_CONFIG_PAIR) {
-        err = PIL_ERR_LENGTH;
-    } else if (dock_law_param_table((dock_method_t)f->payload[0], table, count) != DOCK_OK || *count > 64u ||
-               (uint32_t)f->payload[1] != *count) {
+    if (count > 64u || (uint32_t)f->payload[1] != count) {
         err = PIL_ERR_CONFIG;
     } else {
-        for (i = 0u; i < *count && err == PIL_ERR_NONE; i++) {
+        for (i = 0u; i < count && err == PIL_ERR_NONE; i++) {
             const uint32_t index = pil_get_u16(&f->payload[PIL_LEN_CONFIG_HEAD + i * PIL_LEN_CONFIG_PAIR]);
-            if (index >= *count || (seen & ((uint64_t)1u << index)) != 0u) {
+            if (index >= count || (seen & ((uint64_t)1u << index)) != 0u) {
                 err = PIL_ERR_CONFIG;
             } else {
                 seen |= (uint64_t)1u << index;
             }
         }
+    }
+    return err;
+}
+
+/* The CONFIG payload's shape: length, pair count = the law's table size, every index once.
+ * Returns PIL_ERR_NONE or the error code; *table and *count describe the law. */
+static uint16_t config_shape(const pil_frame_t *f, const dock_param_desc_t **table, uint32_t *count)
+{
+    uint16_t err = PIL_ERR_NONE;
+    if (!pairs_length_ok(f)) {
+        err = PIL_ERR_LENGTH;
+    } else if (dock_law_param_table((dock_method_t)f->payload[0], table, count) != DOCK_OK) {
+        err = PIL_ERR_CONFIG;
+    } else {
+        err = pairs_cover(f, *count);
     }
     return err;
 }
@@ -97,6 +115,7 @@ static uint32_t on_config(pil_server_t *s, const pil_frame_t *f)
         n = reply_error(s, f->seq, err, f->type);
     } else {
         s->configured = 0;
+        s->supervised = 0; /* a new law runs alone until a SUPERVISOR request */
         st = dock_law_default_params((dock_method_t)f->payload[0], 0.1f, &s->params);
         for (i = 0u; i < count && st == DOCK_OK; i++) {
             const uint8_t *pair = &f->payload[PIL_LEN_CONFIG_HEAD + i * PIL_LEN_CONFIG_PAIR];
@@ -121,6 +140,62 @@ static uint32_t on_config(pil_server_t *s, const pil_frame_t *f)
     return n;
 }
 
+/* SUPERVISOR: after a successful CONFIG, PIL_SUPERVISOR_NONE with no pairs (the law alone) or
+ * PIL_SUPERVISOR_GO_AROUND with every row of the supervisor's table exactly once, set through
+ * dock_param_table_set on its defaults, then dock_go_around_init. The law is not touched. */
+static uint32_t on_supervisor(pil_server_t *s, const pil_frame_t *f)
+{
+    const dock_param_desc_t *table = NULL;
+    uint32_t count = 0u;
+    uint32_t n;
+    uint32_t i;
+    uint16_t err = PIL_ERR_NONE;
+    dock_status_t st = DOCK_OK;
+    int32_t bad_index = -1;
+    uint8_t p[PIL_LEN_SUPERVISOR_REPLY];
+
+    (void)dock_go_around_param_table(&table, &count);
+    if (!pairs_length_ok(f)) {
+        err = PIL_ERR_LENGTH;
+    } else if (!s->configured) {
+        err = PIL_ERR_NOT_CONFIGURED;
+    } else if (f->payload[0] == PIL_SUPERVISOR_NONE) {
+        err = (f->payload[1] == 0u) ? PIL_ERR_NONE : PIL_ERR_CONFIG;
+    } else if (f->payload[0] == PIL_SUPERVISOR_GO_AROUND) {
+        err = pairs_cover(f, count);
+    } else {
+        err = PIL_ERR_CONFIG;
+    }
+    if (err != PIL_ERR_NONE) {
+        n = reply_error(s, f->seq, err, f->type);
+    } else {
+        s->supervised = 0;
+        if (f->payload[0] == PIL_SUPERVISOR_GO_AROUND) {
+            st = dock_go_around_default_params(&s->ga_params);
+            for (i = 0u; i < count && st == DOCK_OK; i++) {
+                const uint8_t *pair = &f->payload[PIL_LEN_SUPERVISOR_HEAD + i * PIL_LEN_CONFIG_PAIR];
+                const uint32_t index = pil_get_u16(pair);
+                st = dock_param_table_set(table, count, &s->ga_params, index, pil_get_f32(&pair[2]));
+                if (st != DOCK_OK) {
+                    bad_index = (int32_t)index;
+                }
+            }
+            if (st == DOCK_OK) {
+                st = dock_go_around_param_check(&s->ga_params, &bad_index);
+            }
+            if (st == DOCK_OK) {
+                st = dock_go_around_init(&s->ga_state, &s->ga_params);
+            }
+            s->supervised = (st == DOCK_OK) ? 1 : 0;
+        }
+        pil_put_u16(&p[0], (uint16_t)(int16_t)st);
+        pil_put_u16(&p[2], (uint16_t)(int16_t)bad_index);
+        pil_put_u16(&p[4], (uint16_t)count);
+        n = reply(s, (uint8_t)(PIL_MSG_SUPERVISOR | PIL_MSG_REPLY), f->seq, p, PIL_LEN_SUPERVISOR_REPLY);
+    }
+    return n;
+}
+
 /* dock_input_t from the STEP payload, field by field (no struct layout on the wire). */
 static void step_input(const uint8_t *q, dock_input_t *in)
 {
@@ -135,8 +210,8 @@ static void step_input(const uint8_t *q, dock_input_t *in)
     in->dock_speed_mps = pil_get_f32(&q[32]);
 }
 
-/* One law step, measured: the counter around dock_law_step, the stack painted below this frame
- * before it. Writes the STEP reply payload. */
+/* One law step, measured: the counter around dock_law_step (or, supervised, dock_go_around_step
+ * wrapping it), the stack painted below this frame before it. Writes the STEP reply payload. */
 static void measured_step(pil_server_t *s, const dock_input_t *in, uint8_t *p)
 {
     dock_output_t out;
@@ -151,7 +226,11 @@ static void measured_step(pil_server_t *s, const dock_input_t *in, uint8_t *p)
     s->board->stack_paint();
     depth = s->board->stack_depth_now();
     t0 = s->board->counter_read();
-    st = dock_law_step(&s->state, &s->params, in, &out);
+    if (s->supervised) {
+        st = dock_go_around_step(&s->ga_state, &s->ga_params, &s->state, &s->params, in, &out);
+    } else {
+        st = dock_law_step(&s->state, &s->params, in, &out);
+    }
     t1 = s->board->counter_read();
     used = s->board->stack_used();
     if (used > s->stack_max_used) {
@@ -213,7 +292,11 @@ static uint32_t on_reset(pil_server_t *s, const pil_frame_t *f)
     } else if (!s->configured) {
         n = reply_error(s, f->seq, PIL_ERR_NOT_CONFIGURED, f->type);
     } else {
-        pil_put_u16(&p[0], (uint16_t)(int16_t)dock_law_reset(&s->state));
+        dock_status_t st = dock_law_reset(&s->state);
+        if (st == DOCK_OK && s->supervised) {
+            st = dock_go_around_reset(&s->ga_state);
+        }
+        pil_put_u16(&p[0], (uint16_t)(int16_t)st);
         n = reply(s, (uint8_t)(PIL_MSG_RESET | PIL_MSG_REPLY), f->seq, p, PIL_LEN_RESET_REPLY);
     }
     return n;
@@ -262,6 +345,9 @@ static uint32_t on_frame(pil_server_t *s, const pil_frame_t *f)
             break;
         case PIL_MSG_INJECT:
             n = on_inject(s, f);
+            break;
+        case PIL_MSG_SUPERVISOR:
+            n = on_supervisor(s, f);
             break;
         default:
             n = reply_error(s, f->seq, PIL_ERR_TYPE, f->type);

@@ -1,7 +1,8 @@
 /**
  * @file pil_server.h
  * @brief The firmware's request handler (docs/pil.md): takes received bytes, runs the libdock law
- *        they ask for through dock_law.h and dock_params.h, and builds the reply frame. Portable
+ *        they ask for through dock_law.h and dock_params.h (alone, or wrapped in the go-around
+ *        supervisor of go_around.h), and builds the reply frame. Portable
  *        C99: the board (UART, counter, stack, faults) comes in through pil_board_t, so the host
  *        tests compile this file too and run it against the host link's protocol code.
  */
@@ -11,6 +12,7 @@
 #include <stdint.h>
 
 #include "libdock/dock_law.h"
+#include "libdock/go_around.h"
 #include "pil_frame.h"
 
 #ifdef __cplusplus
@@ -36,7 +38,10 @@ typedef struct {
     pil_parser_t parser;
     dock_law_params_t params;
     dock_law_state_t state;
+    dock_go_around_params_t ga_params; /**< the supervisor's (after a SUPERVISOR request) */
+    dock_go_around_state_t ga_state;
     int configured;            /**< 1 after a CONFIG whose law initialised */
+    int supervised;            /**< 1 after a SUPERVISOR request whose supervisor initialised; 0 after CONFIG */
     int have_seq;              /**< 1 once a request set the sequence */
     uint16_t expected_seq;     /**< sequence number the next request must carry */
     uint8_t armed_fault;       /**< PIL_FAULT_* to commit at the next STEP, 0 none */

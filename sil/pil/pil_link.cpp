@@ -502,6 +502,21 @@ pil::ConfigReply PilLink::configure(std::uint8_t method, const std::vector<pil::
     return r;
 }
 
+pil::ConfigReply PilLink::supervise(std::uint8_t supervisor, const std::vector<pil::ParamValue>& params) {
+    const pil::Frame f = request(PIL_MSG_SUPERVISOR, pil::supervisor_payload(supervisor, params),
+                                 PIL_LEN_SUPERVISOR_REPLY, ep_.reply_timeout_ms);
+    const pil::ConfigReply r = pil::decode_supervisor_reply(f.payload);
+    if (supervisor != PIL_SUPERVISOR_NONE && r.table_count != params.size()) {
+        fail(PilFailure::Config, "PIL: the firmware's go-around supervisor table has " + std::to_string(r.table_count) +
+                                     " rows, the host's " + std::to_string(params.size()));
+    }
+    if (r.status != 0) {
+        fail(PilFailure::Config, "PIL: the firmware's go-around supervisor refused its parameters: status " +
+                                     std::to_string(r.status) + " at row " + std::to_string(r.bad_index));
+    }
+    return r;
+}
+
 pil::StepReply PilLink::step(const pil::StepInput& in) {
     const pil::Frame f = request(PIL_MSG_STEP, pil::step_payload(in), PIL_LEN_STEP_REPLY, ep_.reply_timeout_ms);
     return pil::decode_step_reply(f.payload);

@@ -43,9 +43,13 @@ class PilLink {
     /// Sends a law's method and every row of its parameter table. Returns the firmware's reply;
     /// throws PilError (Config when the firmware's law refuses them, naming the row).
     pil::ConfigReply configure(std::uint8_t method, const std::vector<pil::ParamValue>& params);
-    /// One law step on the firmware.
+    /// After configure: the supervisor around the law (PIL_SUPERVISOR_NONE with no rows, or
+    /// PIL_SUPERVISOR_GO_AROUND with every row of its table). Throws PilError (Config when the
+    /// firmware's supervisor refuses them, naming the row).
+    pil::ConfigReply supervise(std::uint8_t supervisor, const std::vector<pil::ParamValue>& params);
+    /// One law step on the firmware (supervised after supervise(PIL_SUPERVISOR_GO_AROUND, ...)).
     pil::StepReply step(const pil::StepInput& in);
-    /// dock_law_reset on the firmware; returns its status.
+    /// dock_law_reset (and the supervisor's reset) on the firmware; returns its status.
     std::int16_t reset();
     /// Arms a PIL_FAULT_* for the next STEP (tests).
     void inject(std::uint8_t fault);

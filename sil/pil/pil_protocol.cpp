@@ -132,6 +132,7 @@ std::string message_name(std::uint8_t type) {
     case PIL_MSG_STEP: base = "STEP"; break;
     case PIL_MSG_RESET: base = "RESET"; break;
     case PIL_MSG_INJECT: base = "INJECT"; break;
+    case PIL_MSG_SUPERVISOR: base = "SUPERVISOR"; break;
     case PIL_MSG_FAULT: base = is_reply ? nullptr : "FAULT"; break;
     case PIL_MSG_ERROR: base = is_reply ? nullptr : "ERROR"; break;
     default: break;
@@ -261,6 +262,24 @@ HelloReply decode_hello_reply(const std::vector<std::uint8_t>& p) {
     r.counter_overhead = get_u32(&p[12]);
     r.stack_bytes = get_u32(&p[16]);
     r.stack_max_used = get_u32(&p[20]);
+    return r;
+}
+
+std::vector<std::uint8_t> supervisor_payload(std::uint8_t supervisor, const std::vector<ParamValue>& params) {
+    if (params.size() > PIL_MAX_CONFIG_PAIRS) {
+        throw std::invalid_argument("PIL: " + std::to_string(params.size()) +
+                                    " parameters do not fit a SUPERVISOR frame (at most " +
+                                    std::to_string(PIL_MAX_CONFIG_PAIRS) + ")");
+    }
+    return config_payload(supervisor, params);  // the same layout: u8 id, u8 n, n pairs
+}
+
+ConfigReply decode_supervisor_reply(const std::vector<std::uint8_t>& p) {
+    need_length(p, PIL_LEN_SUPERVISOR_REPLY, "SUPERVISOR reply");
+    ConfigReply r;
+    r.status = static_cast<std::int16_t>(get_u16(&p[0]));
+    r.bad_index = static_cast<std::int16_t>(get_u16(&p[2]));
+    r.table_count = get_u16(&p[4]);
     return r;
 }
 

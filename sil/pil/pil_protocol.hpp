@@ -156,12 +156,16 @@ struct FaultReport {
 
 std::vector<std::uint8_t> hello_payload();
 std::vector<std::uint8_t> config_payload(std::uint8_t method, const std::vector<ParamValue>& params);
+/// SUPERVISOR: PIL_SUPERVISOR_NONE with no rows, or PIL_SUPERVISOR_GO_AROUND with every row of
+/// the supervisor's table (the CONFIG layout).
+std::vector<std::uint8_t> supervisor_payload(std::uint8_t supervisor, const std::vector<ParamValue>& params);
 std::vector<std::uint8_t> step_payload(const StepInput& in);
 std::vector<std::uint8_t> inject_payload(std::uint8_t fault);
 
 // Decoders of reply payloads; they throw PilError(Framing) for a wrong length.
 HelloReply decode_hello_reply(const std::vector<std::uint8_t>& p);
 ConfigReply decode_config_reply(const std::vector<std::uint8_t>& p);
+ConfigReply decode_supervisor_reply(const std::vector<std::uint8_t>& p);  ///< the CONFIG reply's layout
 StepReply decode_step_reply(const std::vector<std::uint8_t>& p);
 std::int16_t decode_reset_reply(const std::vector<std::uint8_t>& p);
 std::uint8_t decode_inject_reply(const std::vector<std::uint8_t>& p);

@@ -18,8 +18,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-PilSession::PilSession(const PilEndpoint& endpoint, std::uint8_t method, std::vector<pil::ParamValue> rows)
-    : ep_(endpoint), method_(method), rows_(std::move(rows)) {
+PilSession::PilSession(const PilEndpoint& endpoint, std::uint8_t method, std::vector<pil::ParamValue> rows,
+                       std::uint8_t supervisor, std::vector<pil::ParamValue> supervisor_rows)
+    : ep_(endpoint), method_(method), rows_(std::move(rows)), supervisor_(supervisor),
+      supervisor_rows_(std::move(supervisor_rows)) {
     check_pil_endpoint(ep_);  // before the run: a missing image or QEMU is a usage error
 }
 
@@ -34,11 +36,15 @@ void PilSession::failed(const PilError& e) {
     throw e;
 }
 
-// QEMU, HELLO, then CONFIG with every row of the law's descriptor table.
+// QEMU, HELLO, then CONFIG with every row of the law's descriptor table, then the supervisor's
+// rows when there is one.
 void PilSession::start() {
     const auto t0 = std::chrono::steady_clock::now();
     link_.reset(new PilLink(ep_));
     (void)link_->configure(method_, rows_);
+    if (supervisor_ != PIL_SUPERVISOR_NONE) {
+        (void)link_->supervise(supervisor_, supervisor_rows_);
+    }
     if (ep_.report) {
         std::lock_guard<std::mutex> lock(ep_.report->mutex);
         ep_.report->startup_s += seconds_since(t0);

@@ -1,5 +1,6 @@
 // One law's processor-in-the-loop session (docs/pil.md): the firmware started at the first step
-// (QEMU, HELLO, CONFIG with every parameter row), then one STEP per guidance step, the figures
+// (QEMU, HELLO, CONFIG with every parameter row, and with the go-around supervisor SUPERVISOR
+// with every row of its table), then one STEP per guidance step, the figures
 // kept in the endpoint's report, a fault armed for tests when the endpoint asks for one. The
 // guidance adapter owns one per PIL run and gives it the law's parameter rows; the session knows
 // nothing of libdock. Every failure throws sil::PilError after the link has killed QEMU.
@@ -19,7 +20,10 @@ class PilLink;
 class PilSession {
   public:
     /// Nothing starts yet; throws std::invalid_argument for an endpoint check_pil_endpoint refuses.
-    PilSession(const PilEndpoint& endpoint, std::uint8_t method, std::vector<pil::ParamValue> rows);
+    /// supervisor: PIL_SUPERVISOR_NONE (the law alone) or PIL_SUPERVISOR_GO_AROUND with
+    /// supervisor_rows, every row of the supervisor's table.
+    PilSession(const PilEndpoint& endpoint, std::uint8_t method, std::vector<pil::ParamValue> rows,
+               std::uint8_t supervisor = PIL_SUPERVISOR_NONE, std::vector<pil::ParamValue> supervisor_rows = {});
     ~PilSession();
     PilSession(const PilSession&) = delete;
     PilSession& operator=(const PilSession&) = delete;
@@ -36,6 +40,8 @@ class PilSession {
     PilEndpoint ep_;
     std::uint8_t method_;
     std::vector<pil::ParamValue> rows_;
+    std::uint8_t supervisor_ = PIL_SUPERVISOR_NONE;
+    std::vector<pil::ParamValue> supervisor_rows_;
     std::unique_ptr<PilLink> link_;
     std::uint64_t steps_ = 0;
 };

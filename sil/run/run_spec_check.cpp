@@ -7,8 +7,8 @@
 #include "sil/base/angle.hpp"
 #include "sil/base/text.hpp"
 #include "sil/run/scenario.hpp"
-#include "sil/vehicle/methods.hpp"
 #include "sil/vehicle/law_settings.hpp"
+#include "sil/vehicle/methods.hpp"
 
 namespace sil {
 
@@ -57,9 +57,6 @@ void check_run_spec(const RunSpec& s) {
         bad("supervisor must be 'go-around' or none (got '" + s.supervisor + "')");
     }
     if (s.supervisor.empty() && !s.supervisor_settings.empty()) bad("go-around settings without the supervisor");
-    if (!s.supervisor.empty() && s.pil.enabled()) {
-        bad("the go-around supervisor does not run on the PIL firmware");
-    }
     if (!(std::isfinite(s.time_limit_s) && s.time_limit_s >= 0.0)) {
         bad("time limit must be 0 (automatic) or > 0 s (got " + format_number(s.time_limit_s) + ")");
     }

@@ -241,7 +241,7 @@ SweepRequest parse_manifest(const std::string& text) {
     // the firmware's identity (the schema: 64 hex digits, a "pil" sweep only; a PIL manifest from
     // before it records none, so no request matches it)
     if (doc.contains("pil_firmware_sha256")) r.pil_firmware_sha256 = doc.at("pil_firmware_sha256").get<std::string>();
-    // the go-around supervisor (the schema: both keys or neither, not in a "pil" sweep; the
+    // the go-around supervisor (the schema: both keys or neither, on the host or in a "pil" sweep; the
     // parameter row's names, ranges and spelling here, docs/go-around.md)
     if (doc.contains("supervisor")) {
         r.supervisor = doc.at("supervisor").get<std::string>();

@@ -182,9 +182,6 @@ void validate_request(const SweepRequest& r) {
     if (r.supervisor.empty() && !r.supervisor_settings.empty()) {
         throw std::invalid_argument("go-around settings (--set go-around.NAME=VALUE) need --supervisor go-around");
     }
-    if (!r.supervisor.empty() && r.guidance == "pil") {
-        throw std::invalid_argument("the go-around supervisor does not run on the PIL firmware (--pil)");
-    }
     if (r.run_count() > kMaxRunCount) {
         throw std::invalid_argument("the request has " +
                                     (r.run_count() == std::numeric_limits<std::size_t>::max()

@@ -89,6 +89,21 @@ struct GuidanceAdapter::Impl {
         }
         return rows;
     }
+
+    // Every row of the supervisor's parameter table as (index, value): what the firmware is sent.
+    std::vector<pil::ParamValue> supervisor_rows() const {
+        const dock_param_desc_t* table = nullptr;
+        uint32_t count = 0;
+        std::vector<pil::ParamValue> rows;
+        if (dock_go_around_param_table(&table, &count) == DOCK_OK) {
+            for (uint32_t i = 0; i < count; ++i) {
+                float v = 0.0f;
+                (void)dock_param_table_get(table, count, &ga_params, i, &v);  // a row of the table: cannot fail
+                rows.push_back(pil::ParamValue{static_cast<std::uint16_t>(i), v});
+            }
+        }
+        return rows;
+    }
 };
 
 GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl) {
@@ -140,14 +155,13 @@ GuidanceAdapter::GuidanceAdapter(const GuidanceConfig& config) : impl_(new Impl)
             throw std::invalid_argument("guidance: libdock refused the go-around supervisor's parameters: " +
                                         status_text(st));
         }
-        if (config.pil.enabled()) {
-            throw std::invalid_argument("guidance: the go-around supervisor does not run on the PIL firmware");
-        }
     } else if (!config.supervisor_settings.empty()) {
         throw std::invalid_argument("guidance: supervisor settings without the go-around supervisor");
     }
     if (config.pil.enabled()) {
-        impl_->pil.reset(new PilSession(config.pil, static_cast<std::uint8_t>(config.method_id), impl_->param_rows()));
+        impl_->pil.reset(new PilSession(config.pil, static_cast<std::uint8_t>(config.method_id), impl_->param_rows(),
+                                        config.go_around ? PIL_SUPERVISOR_GO_AROUND : PIL_SUPERVISOR_NONE,
+                                        config.go_around ? impl_->supervisor_rows() : std::vector<pil::ParamValue>{}));
     }
 }
 

@@ -183,10 +183,11 @@ class Agreement:
         M("run-count-grid", self.edit(currents_v_mps=[0.1], grid_size=2), want="refuse")
         M("firmware-hash-host-absent", self.edit(pil_firmware_sha256="a" * 64), want="refuse")
         M("firmware-hash-host", self.edit(guidance="host", pil_firmware_sha256="a" * 64), want="refuse")
-        # the go-around supervisor: both keys or neither, not on the PIL firmware
+        # the go-around supervisor: both keys or neither (on the host or the PIL firmware)
         M("supervisor-without-settings", self.edit(supervisor="go-around"), want="refuse")
         M("settings-without-supervisor", self.edit(supervisor_settings=[]), want="refuse")
-        M("supervisor-pil", self.edit(supervisor="go-around", supervisor_settings=[], guidance="pil"), want="refuse")
+        M("supervisor-pil", self.edit(supervisor="go-around", supervisor_settings=[], guidance="pil",
+                                      pil_firmware_sha256="a" * 64), want="accept")
         # accepted edits: the manifest alone cannot tell them from the original (issue 18, item 12:
         # dock-sweep refuses a resume of them by its command line; the tools note what the results
         # cannot confirm: libdock_tools.sweep.unconfirmed_claims)

@@ -44,11 +44,15 @@ def vectors():
     step_payload = struct.pack("<9f", *step_in)
     config_pairs = [(0, 0.1), (1, 5.0)]
     config_payload = struct.pack("<BB", 1, len(config_pairs)) + b"".join(struct.pack("<Hf", i, v) for i, v in config_pairs)
-    hello_reply = struct.pack("<HHIBBHIII", 1, 240, 25000000, 2, 7, 0, 19, 4096, 180)
+    # SUPERVISOR (protocol version 2): the go-around supervisor (1) with two (row, value) pairs
+    supervisor_pairs = [(0, 0.1), (6, 2.0)]
+    supervisor_payload = struct.pack("<BB", 1, len(supervisor_pairs)) + b"".join(
+        struct.pack("<Hf", i, v) for i, v in supervisor_pairs)
+    hello_reply = struct.pack("<HHIBBHIII", 2, 240, 25000000, 2, 7, 0, 19, 4096, 180)
     step_reply_fields = (0, 0, -1.5, 0.75, 2, 0x21, 1110, 80, 240)
     step_reply = struct.pack("<hHffiIIII", *step_reply_fields)
     frames = [
-        ("hello", 0x01, 1, struct.pack("<H", 1)),
+        ("hello", 0x01, 1, struct.pack("<H", 2)),
         ("hello_reply", 0x81, 1, hello_reply),
         ("config", 0x02, 2, config_payload),
         ("config_reply", 0x82, 2, struct.pack("<hhH", 0, -1, 2)),
@@ -57,6 +61,8 @@ def vectors():
         ("reset", 0x04, 65535, b""),
         ("reset_reply", 0x84, 65535, struct.pack("<h", 0)),
         ("inject", 0x05, 0, b"\x03"),
+        ("supervisor", 0x06, 5, supervisor_payload),
+        ("supervisor_reply", 0x86, 5, struct.pack("<hhH", -2, 6, 13)),
         ("error", 0x7F, 7, struct.pack("<HHBB", 1, 7, 3, 0)),
         ("fault", 0x7E, 9, struct.pack("<8I", 3, 0x10000, 0x40000000, 0, 0, 0x160, 0x4DF, 0x61000000)),
         ("max_payload", 0x03, 4660, bytes((i * 7) & 0xFF for i in range(240))),
@@ -78,6 +84,7 @@ def vectors():
     # Payloads on their own.
     out.append("step %s %s" % (",".join(repr(v) for v in step_in), hx(step_payload)))
     out.append("config 1 %s %s" % (",".join("%d:%r" % p for p in config_pairs), hx(config_payload)))
+    out.append("supervisor 1 %s %s" % (",".join("%d:%r" % p for p in supervisor_pairs), hx(supervisor_payload)))
     out.append("stepreply %s %s" % (",".join(repr(v) for v in step_reply_fields), hx(step_reply)))
     return "\n".join(out) + "\n"
 

@@ -21,6 +21,7 @@
 
 #include "libdock/dock_law.h"
 #include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 #include "pil_frame.h"
 #include "pil_server.h"
 #include "pil_test_support.hpp"
@@ -272,6 +273,22 @@ START_TEST(test_host_payloads)
         pairs.push_back({static_cast<std::uint16_t>(std::stoi(iv[0])), std::strtof(iv[1].c_str(), nullptr)});
     }
     ck_assert(sil::pil::config_payload(static_cast<std::uint8_t>(std::stoi(config[1])), pairs) == unhex(config[3]));
+    const std::vector<std::string>& sup = v.find("supervisor")->second;
+    std::vector<sil::pil::ParamValue> sup_pairs;
+    for (const std::string& pv : split(sup[2], ',')) {
+        const std::vector<std::string> iv = split(pv, ':');
+        sup_pairs.push_back({static_cast<std::uint16_t>(std::stoi(iv[0])), std::strtof(iv[1].c_str(), nullptr)});
+    }
+    ck_assert(sil::pil::supervisor_payload(static_cast<std::uint8_t>(std::stoi(sup[1])), sup_pairs) == unhex(sup[3]));
+    Bytes supr_payload;
+    for (auto it = v.lower_bound("frame"); it != v.upper_bound("frame"); ++it) {
+        if (it->second[1] == "supervisor_reply")
+            supr_payload = unhex(it->second[4]);
+    }
+    const sil::pil::ConfigReply supr = sil::pil::decode_supervisor_reply(supr_payload); // (-2, 6, 13)
+    ck_assert_int_eq(supr.status, -2);
+    ck_assert_int_eq(supr.bad_index, 6);
+    ck_assert_uint_eq(supr.table_count, 13);
 
     const std::vector<std::string>& sr = v.find("stepreply")->second;
     const std::vector<std::string> s = split(sr[1], ',');
@@ -496,6 +513,104 @@ START_TEST(test_loopback_laws)
 }
 END_TEST
 
+// Every row of the supervisor's table, in table order.
+std::vector<sil::pil::ParamValue> supervisor_rows(const dock_go_around_params_t& p)
+{
+    const dock_param_desc_t* table = nullptr;
+    std::uint32_t count = 0;
+    std::vector<sil::pil::ParamValue> rows;
+    ck_assert_int_eq(dock_go_around_param_table(&table, &count), DOCK_OK);
+    for (std::uint32_t i = 0; i < count; ++i) {
+        float v = 0.0f;
+        ck_assert_int_eq(dock_param_table_get(table, count, &p, i, &v), DOCK_OK);
+        rows.push_back({static_cast<std::uint16_t>(i), v});
+    }
+    return rows;
+}
+
+START_TEST(test_loopback_supervised)
+{
+    // Every law wrapped in the go-around supervisor: CONFIG, then SUPERVISOR with every row of its
+    // table (accept_g_min 1 and max_attempts 2: the first gate aborts), 400 steps; the handler and
+    // the host's dock_go_around_step must give the same bits. RESET resets both; SUPERVISOR NONE
+    // and a new CONFIG leave the law alone.
+    for (int m = DOCK_METHOD_FIRST; m <= DOCK_METHOD_LAST; ++m) {
+        Loopback lb;
+        std::uint16_t seq = 1;
+        (void)lb.one(PIL_MSG_HELLO, seq++, sil::pil::hello_payload());
+        dock_law_params_t params{};
+        ck_assert_int_eq(dock_law_default_params(static_cast<dock_method_t>(m), 0.1f, &params), DOCK_OK);
+        dock_law_state_t state{};
+        ck_assert_int_eq(dock_law_init(&state, &params), DOCK_OK);
+        dock_go_around_params_t gp{};
+        ck_assert_int_eq(dock_go_around_default_params(&gp), DOCK_OK);
+        gp.accept_g_min = 1.0f;
+        gp.max_attempts = 2.0f;
+        dock_go_around_state_t gs{};
+        ck_assert_int_eq(dock_go_around_init(&gs, &gp), DOCK_OK);
+        expect_error(lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, supervisor_rows(gp))),
+                     PIL_ERR_NOT_CONFIGURED, "SUPERVISOR before CONFIG");
+        (void)lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(static_cast<std::uint8_t>(m), all_rows(params)));
+        const sil::pil::Frame c =
+            lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, supervisor_rows(gp)));
+        ck_assert_uint_eq(c.type, PIL_MSG_SUPERVISOR | PIL_MSG_REPLY);
+        const sil::pil::ConfigReply cr = sil::pil::decode_supervisor_reply(c.payload);
+        ck_assert_int_eq(cr.status, DOCK_OK);
+        ck_assert_int_eq(cr.bad_index, -1);
+        ck_assert_uint_eq(cr.table_count, supervisor_rows(gp).size());
+        ck_assert_int_eq(std::memcmp(&lb.srv.ga_params, &gp, sizeof gp), 0); // every field a row
+        int own = 0;
+        for (int k = 0; k < 400; ++k) {
+            const sil::pil::StepInput in = input_at(k);
+            const sil::pil::StepReply r =
+                sil::pil::decode_step_reply(lb.one(PIL_MSG_STEP, seq++, sil::pil::step_payload(in)).payload);
+            const dock_input_t din = dock_input_of(in);
+            dock_output_t out{};
+            const dock_status_t st = dock_go_around_step(&gs, &gp, &state, &params, &din, &out);
+            ck_assert_int_eq(r.status, st);
+            ck_assert_msg(same_bits(r.heading_ref_rad, out.heading_ref_rad) &&
+                              same_bits(r.surge_ref_mps, out.surge_ref_mps),
+                          "method %d step %d: %.9g/%.9g vs %.9g/%.9g", m, k, r.heading_ref_rad, r.surge_ref_mps,
+                          out.heading_ref_rad, out.surge_ref_mps);
+            ck_assert_int_eq(r.mode, out.mode);
+            ck_assert_uint_eq(r.flags, out.flags);
+            own += (out.flags & DOCK_FLAG_GO_AROUND) != 0u ? 1 : 0;
+        }
+        ck_assert_int_eq(std::memcmp(&lb.srv.ga_state, &gs, sizeof gs), 0);
+        ck_assert_int_gt(own, 0); // the supervisor drove some steps
+        // RESET: both start over
+        ck_assert_int_eq(sil::pil::decode_reset_reply(lb.one(PIL_MSG_RESET, seq++, {}).payload), DOCK_OK);
+        dock_go_around_state_t fresh{};
+        ck_assert_int_eq(dock_go_around_init(&fresh, &gp), DOCK_OK);
+        ck_assert_int_eq(std::memcmp(&lb.srv.ga_state, &fresh, sizeof fresh), 0);
+        // refusals: an unknown supervisor, rows missing, NONE with rows, a value the supervisor refuses
+        std::vector<sil::pil::ParamValue> rows = supervisor_rows(gp);
+        expect_error(lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(2, rows)), PIL_ERR_CONFIG,
+                     "supervisor 2");
+        expect_error(lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, {rows[0]})), PIL_ERR_CONFIG,
+                     "a row missing");
+        expect_error(lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(0, {rows[0]})), PIL_ERR_CONFIG,
+                     "none with rows");
+        rows[0].value = std::numeric_limits<float>::quiet_NaN();
+        const sil::pil::ConfigReply bad = sil::pil::decode_supervisor_reply(
+            lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, rows)).payload);
+        ck_assert_int_eq(bad.status, DOCK_E_PARAM_NONFINITE);
+        ck_assert_int_eq(bad.bad_index, 0);
+        ck_assert_int_eq(lb.srv.supervised, 0); // refused: the law alone
+        (void)lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, supervisor_rows(gp)));
+        ck_assert_int_eq(lb.srv.supervised, 1);
+        ck_assert_int_eq(sil::pil::decode_supervisor_reply(
+                             lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(0, {})).payload)
+                             .status,
+                         DOCK_OK);
+        ck_assert_int_eq(lb.srv.supervised, 0);
+        (void)lb.one(PIL_MSG_SUPERVISOR, seq++, sil::pil::supervisor_payload(1, supervisor_rows(gp)));
+        (void)lb.one(PIL_MSG_CONFIG, seq++, sil::pil::config_payload(static_cast<std::uint8_t>(m), all_rows(params)));
+        ck_assert_int_eq(lb.srv.supervised, 0); // a new CONFIG: the law alone
+    }
+}
+END_TEST
+
 START_TEST(test_loopback_refusals)
 {
     const auto v = load_vectors();
@@ -504,7 +619,8 @@ START_TEST(test_loopback_refusals)
     expect_error(lb.one(PIL_MSG_STEP, 10, sil::pil::step_payload(input_at(0))), PIL_ERR_NOT_CONFIGURED, "step first");
     expect_error(lb.one(PIL_MSG_RESET, 11, {}), PIL_ERR_NOT_CONFIGURED, "reset first");
     // HELLO starts the sequence anew; a wrong version is refused
-    expect_error(lb.one(PIL_MSG_HELLO, 1, {2, 0}), PIL_ERR_VERSION, "version 2");
+    expect_error(lb.one(PIL_MSG_HELLO, 1, {1, 0}), PIL_ERR_VERSION, "version 1 (before the supervisor)");
+    expect_error(lb.one(PIL_MSG_HELLO, 1, {3, 0}), PIL_ERR_VERSION, "version 3");
     expect_error(lb.one(PIL_MSG_HELLO, 2, {1}), PIL_ERR_LENGTH, "short hello");
     (void)lb.one(PIL_MSG_HELLO, 1, sil::pil::hello_payload());
     // sequence: 3 after 1 is refused, naming 2; 2 is then accepted
@@ -647,6 +763,7 @@ static Suite* pil_protocol_suite()
     TCase* lb = tcase_create("loopback");
     tcase_add_test(lb, test_loopback_hello);
     tcase_add_test(lb, test_loopback_laws);
+    tcase_add_test(lb, test_loopback_supervised);
     tcase_add_test(lb, test_loopback_refusals);
     tcase_add_test(lb, test_loopback_injected_reply_faults);
     tcase_add_test(lb, test_params_fully_described);

@@ -295,13 +295,14 @@ def test_manifest_checks_by_format_and_version(tmp_path):
     refused(b"[" * 30000, "nested 30000 levels deep, more than the 16")
     refused(b'{"format": "\xff"}', "not UTF-8")
     refused(b"{not json", r"not valid JSON \(line 1")
-    # the go-around supervisor (docs/go-around.md): only "go-around", its settings with it, not on PIL
+    # the go-around supervisor (docs/go-around.md): only "go-around", its settings with it, also on PIL
     sup = {**good, "supervisor": "go-around", "supervisor_settings": ["go-around.max_attempts=2"]}
     (tmp_path / "manifest.json").write_text(json.dumps(sup))
     assert load_manifest(str(tmp_path))[0]["supervisor"] == "go-around"
     refused({**sup, "supervisor": "loop"}, '"supervisor" is not "go-around"')
     refused({**sup, "supervisor_settings": ["pgcc.lookahead_m=3"]}, '"supervisor_settings" is not a list')
-    refused({**sup, "guidance": "pil"}, '"supervisor" in the manifest of a "pil" sweep')
+    (tmp_path / "manifest.json").write_text(json.dumps({**sup, "guidance": "pil", "pil_firmware_sha256": "a" * 64}))
+    assert load_manifest(str(tmp_path))[0]["guidance"] == "pil"
     refused({**good, "supervisor": "go-around"}, '"supervisor" without "supervisor_settings"')
     refused({**good, "result_schema_version": 2}, 'result_schema_version 2 .written by an older dock-sweep')
     refused({**good, "supervisor_settings": []}, '"supervisor_settings" without "supervisor"')

@@ -20,7 +20,9 @@
 #ifndef DOCK_PIL_WIRE_H
 #define DOCK_PIL_WIRE_H
 
-#define PIL_PROTOCOL_VERSION 1u
+/* Version 2 adds PIL_MSG_SUPERVISOR (the go-around supervisor around the law); the frame is
+ * unchanged. The firmware speaks only its own version (PIL_ERR_VERSION otherwise). */
+#define PIL_PROTOCOL_VERSION 2u
 
 #define PIL_SYNC0        0xA5u
 #define PIL_SYNC1        0x5Au
@@ -38,24 +40,32 @@
 #define PIL_MSG_STEP   0x03u /**< host: dock_input_t, 9 x f32 in field order */
 #define PIL_MSG_RESET  0x04u /**< host: empty */
 #define PIL_MSG_INJECT 0x05u /**< host: u8 fault (PIL_FAULT_*), taking effect at the next STEP */
-#define PIL_MSG_FAULT  0x7Eu /**< firmware, unsolicited: a processor fault report (then silence) */
-#define PIL_MSG_ERROR  0x7Fu /**< firmware: a request it refused (u16 code, u16 expected seq, u8 type, u8 0) */
+#define PIL_MSG_SUPERVISOR 0x06u /**< host, after CONFIG: u8 PIL_SUPERVISOR_*, u8 n, n x (u16 index, f32) */
+#define PIL_MSG_FAULT 0x7Eu /**< firmware, unsolicited: a processor fault report (then silence) */
+#define PIL_MSG_ERROR 0x7Fu /**< firmware: a request it refused (u16 code, u16 expected seq, u8 type, u8 0) */
 
 /* Payload lengths [bytes]. */
-#define PIL_LEN_HELLO        2u
-#define PIL_LEN_HELLO_REPLY  24u
-#define PIL_LEN_CONFIG_HEAD  2u
-#define PIL_LEN_CONFIG_PAIR  6u
-#define PIL_MAX_CONFIG_PAIRS ((PIL_MAX_PAYLOAD - PIL_LEN_CONFIG_HEAD) / PIL_LEN_CONFIG_PAIR) /* 39 */
-#define PIL_LEN_CONFIG_REPLY 6u
-#define PIL_LEN_STEP         36u
-#define PIL_LEN_STEP_REPLY   32u
-#define PIL_LEN_RESET        0u
-#define PIL_LEN_RESET_REPLY  2u
-#define PIL_LEN_INJECT       1u
-#define PIL_LEN_INJECT_REPLY 1u
-#define PIL_LEN_FAULT        32u
-#define PIL_LEN_ERROR        6u
+#define PIL_LEN_HELLO            2u
+#define PIL_LEN_HELLO_REPLY      24u
+#define PIL_LEN_CONFIG_HEAD      2u
+#define PIL_LEN_CONFIG_PAIR      6u
+#define PIL_MAX_CONFIG_PAIRS     ((PIL_MAX_PAYLOAD - PIL_LEN_CONFIG_HEAD) / PIL_LEN_CONFIG_PAIR) /* 39 */
+#define PIL_LEN_CONFIG_REPLY     6u
+#define PIL_LEN_STEP             36u
+#define PIL_LEN_STEP_REPLY       32u
+#define PIL_LEN_RESET            0u
+#define PIL_LEN_RESET_REPLY      2u
+#define PIL_LEN_INJECT           1u
+#define PIL_LEN_INJECT_REPLY     1u
+#define PIL_LEN_SUPERVISOR_HEAD  2u
+#define PIL_LEN_SUPERVISOR_REPLY 6u
+#define PIL_LEN_FAULT            32u
+#define PIL_LEN_ERROR            6u
+
+/* Supervisors of a SUPERVISOR request: none (the law alone, as after every CONFIG) or the
+ * go-around supervisor (libdock/go_around.h) with every row of its table. */
+#define PIL_SUPERVISOR_NONE      0u
+#define PIL_SUPERVISOR_GO_AROUND 1u
 
 /* Counter kinds of the HELLO reply: what a STEP reply's counter field counts. */
 #define PIL_COUNTER_DWT_CYCLES    1u /**< DWT CYCCNT: core clock cycles */
@@ -67,8 +77,9 @@
     X(PIL_ERR_LENGTH, 2, "payload length over the maximum or wrong for the type")                                      \
     X(PIL_ERR_TYPE, 3, "unknown message type")                                                                         \
     X(PIL_ERR_SEQUENCE, 4, "sequence number is not the previous one + 1")                                              \
-    X(PIL_ERR_NOT_CONFIGURED, 5, "STEP or RESET before a successful CONFIG")                                           \
-    X(PIL_ERR_CONFIG, 6, "CONFIG names an unknown method, an index twice or not every index")                          \
+    X(PIL_ERR_NOT_CONFIGURED, 5, "STEP, RESET or SUPERVISOR before a successful CONFIG")                               \
+    X(PIL_ERR_CONFIG, 6,                                                                                               \
+      "CONFIG or SUPERVISOR names an unknown method or supervisor, an index twice or not every index")                 \
     X(PIL_ERR_FLAGS, 7, "flags byte is not 0")                                                                         \
     X(PIL_ERR_VERSION, 8, "unsupported protocol version")                                                              \
     X(PIL_ERR_INJECT, 9, "unknown fault to inject")
