@@ -4,6 +4,7 @@
 #                       the vectors; the firmware's request handler behind the host's reader
 #   pil.link            the link with QEMU: lifecycle, every law on the target, faults, no zombie
 #   pil.runs_level1/2   PIL runs against host runs of the same identity
+#   pil.runs_supervised the same with the go-around supervisor on the firmware (runs that go around)
 #   pil.runs_faults     runs whose firmware fails: guidance_fault in bounded time
 #   pil.cli             dock-sim --pil and dock-sweep --pil
 #   pil.same_libdock    the firmware links the Cortex-M4F build's libdock.a, member for member
@@ -37,10 +38,10 @@ add_test(NAME pil.vectors COMMAND "${LIBDOCK_PYTHON}" "${_pil}/make_vectors.py" 
 add_test(NAME pil.protocol COMMAND test_pil_protocol "${_pil}/vectors.txt")
 add_test(NAME pil.link COMMAND test_pil_link "${LIBDOCK_PIL_FIRMWARE}" "${LIBDOCK_PIL_FIRMWARE_MUTE}"
                                "${LIBDOCK_QEMU_SYSTEM_ARM}")
-foreach(_group level1 level2 faults)
+foreach(_group level1 level2 supervised faults)
   add_test(NAME pil.runs_${_group} COMMAND test_pil_runs "${LIBDOCK_PIL_FIRMWARE}" "${LIBDOCK_QEMU_SYSTEM_ARM}" ${_group})
 endforeach()
-set_tests_properties(pil.vectors pil.protocol pil.link pil.runs_level1 pil.runs_level2 pil.runs_faults
+set_tests_properties(pil.vectors pil.protocol pil.link pil.runs_level1 pil.runs_level2 pil.runs_supervised pil.runs_faults
   PROPERTIES LABELS "pil" TIMEOUT 600 ENVIRONMENT "CK_DEFAULT_TIMEOUT=120")
 
 add_test(NAME pil.cli COMMAND "${LIBDOCK_PYTHON}" "${_pil}/pil_cli.py" $<TARGET_FILE:dock-sim> $<TARGET_FILE:dock-sweep>

@@ -15,7 +15,7 @@
 // instruction count its clock, and the firmware reads no other input), so the first case of each
 // set run again in PIL gives the same result bit for bit; a host / PIL difference can therefore
 // only come from the two libms, never from the link or the emulation.
-// usage: test_pil_runs FIRMWARE QEMU level1|level2|faults
+// usage: test_pil_runs FIRMWARE QEMU level1|level2|supervised|faults
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -52,6 +52,9 @@ struct Case {
     int level;
     double cx, cy;
     int trial;
+    int min_attempts = 1; ///< with the supervisor: attempts at least (and at most max_attempts_expected)
+    int max_attempts = 1;
+    bool supervised = false; ///< wrapped in the go-around supervisor (its defaults)
 };
 
 sil::RunSpec spec_of(const Case& c)
@@ -65,6 +68,9 @@ sil::RunSpec spec_of(const Case& c)
     s.trial = c.trial;
     s.start_x_m = -60.0;
     s.zero_wall_time = false;
+    if (c.supervised) {
+        s.supervisor = sil::kGoAroundName;
+    }
     return s;
 }
 
@@ -124,6 +130,9 @@ void run_cases(const std::vector<Case>& cases)
         ck_assert_msg(h.outcome == p.outcome, "%s: outcome %s on the host, %s in PIL", id.c_str(),
                       h.outcome_name.c_str(), p.outcome_name.c_str());
         ck_assert_int_eq(h.mouth_crossed, p.mouth_crossed);
+        ck_assert_int_eq(h.attempts, p.attempts);
+        ck_assert_msg(h.attempts >= c.min_attempts && h.attempts <= c.max_attempts, "%s: %d attempts", id.c_str(),
+                      static_cast<int>(h.attempts));
         ck_assert_int_eq(h.throat_crossed, p.throat_crossed);
         double run_worst = 0.0;
         const char* run_field = "-";
@@ -190,6 +199,20 @@ START_TEST(test_level1)
         cases.push_back({m, 1, 0.0, 0.0, 0});
         cases.push_back({m, 1, 0.0, 0.3, 0});
     }
+    run_cases(cases);
+}
+END_TEST
+
+// The go-around supervisor on the firmware (docs/go-around.md): pure pursuit at Level 1 in the
+// (0.3, 0.4) m/s current of tests/sil/test_go_around_runs.cpp goes around twice, then takes its
+// third approach; PGCC without current commits at its first gate; touchdown at Level 2 in
+// (0.2, -0.2) m/s.
+START_TEST(test_supervised)
+{
+    std::vector<Case> cases;
+    cases.push_back({1, 1, 0.3, 0.4, 0, 3, 3, true});
+    cases.push_back({2, 1, 0.0, 0.0, 0, 1, 1, true});
+    cases.push_back({5, 2, 0.2, -0.2, 0, 1, 3, true});
     run_cases(cases);
 }
 END_TEST
@@ -301,6 +324,8 @@ static Suite* pil_runs_suite(const std::string& group)
         tcase_add_test(tc, test_level1);
     } else if (group == "level2") {
         tcase_add_test(tc, test_level2);
+    } else if (group == "supervised") {
+        tcase_add_test(tc, test_supervised);
     } else {
         tcase_add_test(tc, test_fault_hang);
         tcase_add_test(tc, test_fault_hardfault);
@@ -315,7 +340,7 @@ static Suite* pil_runs_suite(const std::string& group)
 int main(int argc, char** argv)
 {
     if (argc != 4 || (std::strcmp(argv[3], "level1") != 0 && std::strcmp(argv[3], "level2") != 0 &&
-                      std::strcmp(argv[3], "faults") != 0)) {
+                      std::strcmp(argv[3], "supervised") != 0 && std::strcmp(argv[3], "faults") != 0)) {
         std::fprintf(stderr, "usage: test_pil_runs FIRMWARE QEMU level1|level2|faults\n");
         return 2;
     }
