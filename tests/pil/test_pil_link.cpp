@@ -2,6 +2,9 @@
 //  - start, HELLO, stop: the process is reaped, nothing is left;
 //  - every law on the emulated Cortex-M4F against dock_law_step on the host over the same 400
 //    inputs (status, mode and flags equal, references within 1e-5; bit-identical steps counted);
+//  - every law wrapped in the go-around supervisor on the target against dock_go_around_step on the
+//    host (the same checks), and the supervisor's cost on top of the law: the same 400 inputs run
+//    by the law alone after a new CONFIG, step by step while the law's state is the same on both;
 //  - faults, each in bounded time and with QEMU gone afterwards: a corrupted reply, a firmware
 //    that stops answering, a hard fault, a wrong sequence number, a corrupted request, QEMU killed
 //    from outside, a garbage image, a QEMU that refuses to start, a firmware that never answers
@@ -26,6 +29,8 @@
 #include <vector>
 
 #include "libdock/dock_law.h"
+#include "libdock/dock_params.h"
+#include "libdock/go_around.h"
 #include "pil_test_support.hpp"
 #include "sil/pil/pil_link.hpp"
 
@@ -209,6 +214,110 @@ START_TEST(test_laws_on_target)
         total += n;
     }
     std::printf("  all laws: %d/%d steps bit-identical\n", total_identical, total);
+    expect_no_children();
+}
+END_TEST
+
+// Every row of the supervisor's table, in table order.
+std::vector<sil::pil::ParamValue> supervisor_rows(const dock_go_around_params_t& p)
+{
+    const dock_param_desc_t* table = nullptr;
+    std::uint32_t count = 0;
+    std::vector<sil::pil::ParamValue> rows;
+    ck_assert_int_eq(dock_go_around_param_table(&table, &count), DOCK_OK);
+    for (std::uint32_t i = 0; i < count; ++i) {
+        float v = 0.0f;
+        ck_assert_int_eq(dock_param_table_get(table, count, &p, i, &v), DOCK_OK);
+        rows.push_back({static_cast<std::uint16_t>(i), v});
+    }
+    return rows;
+}
+
+START_TEST(test_supervised_on_target)
+{
+    // Each law in the supervisor on the target and on the host, the same 400 inputs, twice: the
+    // supervisor's defaults (its gate aborts at step 262: x -7.6 m, y 1.4 m, heading 0.23 rad;
+    // STOP from there on, the input's speed never drops), and accept_g_min -100 (every g_p passes:
+    // the gate commits and the law drives every step). Then, on the same firmware, CONFIG again (the law alone) and the
+    // same inputs: until the supervisor's first own step the law's state is the same in both, so the difference of the
+    // step's counts is the supervisor's cost on top of the law.
+    for (int forced = 0; forced < 2; ++forced) {
+        for (int m = DOCK_METHOD_FIRST; m <= DOCK_METHOD_LAST; ++m) {
+            const char* name = "?";
+            ck_assert_int_eq(dock_method_name(static_cast<dock_method_t>(m), &name), DOCK_OK);
+            sil::PilLink link(endpoint());
+            dock_law_params_t params{};
+            ck_assert_int_eq(dock_law_default_params(static_cast<dock_method_t>(m), 0.1f, &params), DOCK_OK);
+            dock_law_state_t state{};
+            ck_assert_int_eq(dock_law_init(&state, &params), DOCK_OK);
+            dock_go_around_params_t gp{};
+            ck_assert_int_eq(dock_go_around_default_params(&gp), DOCK_OK);
+            if (forced) {
+                gp.accept_g_min = -100.0f;
+            }
+            dock_go_around_state_t gs{};
+            ck_assert_int_eq(dock_go_around_init(&gs, &gp), DOCK_OK);
+            ck_assert_int_eq(link.configure(static_cast<std::uint8_t>(m), pil_test::all_rows(params)).status, DOCK_OK);
+            ck_assert_int_eq(link.supervise(PIL_SUPERVISOR_GO_AROUND, supervisor_rows(gp)).status, DOCK_OK);
+            const int n = 400;
+            std::vector<double> sup_ins(n), bare_ins(n);
+            int first_own = n, own = 0, committed = 0;
+            double own_sum = 0.0, own_max = 0.0;
+            std::uint32_t stack_sup = 0, stack_bare = 0, hwm = 0;
+            for (int k = 0; k < n; ++k) {
+                const sil::pil::StepInput in = pil_test::input_at(k);
+                const sil::pil::StepReply r = link.step(in);
+                const dock_input_t din = pil_test::dock_input_of(in);
+                dock_output_t out{};
+                const dock_status_t st = dock_go_around_step(&gs, &gp, &state, &params, &din, &out);
+                ck_assert_int_eq(r.status, st);
+                ck_assert_msg(r.mode == out.mode && r.flags == out.flags, "%s step %d: mode/flags %d/%u vs %d/%u", name,
+                              k, r.mode, r.flags, out.mode, out.flags);
+                ck_assert_msg(std::fabs(static_cast<double>(r.heading_ref_rad) - out.heading_ref_rad) <= 1e-5 &&
+                                  std::fabs(static_cast<double>(r.surge_ref_mps) - out.surge_ref_mps) <= 1e-5,
+                              "%s supervised step %d: heading %.9g vs %.9g, surge %.9g vs %.9g", name, k,
+                              r.heading_ref_rad, out.heading_ref_rad, r.surge_ref_mps, out.surge_ref_mps);
+                sup_ins[static_cast<std::size_t>(k)] = r.counter * link.instructions_per_count();
+                if ((out.flags & DOCK_FLAG_GO_AROUND) != 0u) {
+                    first_own = std::min(first_own, k);
+                    ++own;
+                    own_sum += sup_ins[static_cast<std::size_t>(k)];
+                    own_max = std::max(own_max, sup_ins[static_cast<std::size_t>(k)]);
+                }
+                committed += (out.flags & DOCK_FLAG_GO_AROUND_COMMITTED) != 0u ? 1 : 0;
+                stack_sup = std::max(stack_sup, r.stack_step_bytes);
+                hwm = std::max(hwm, r.stack_max_used);
+            }
+            if (forced) {
+                ck_assert_int_eq(own, 0);
+                ck_assert_int_gt(committed, 0);
+            } else {
+                ck_assert_int_gt(own, 0);
+            }
+            ck_assert_int_eq(link.configure(static_cast<std::uint8_t>(m), pil_test::all_rows(params)).status, DOCK_OK);
+            for (int k = 0; k < n; ++k) {
+                const sil::pil::StepReply r = link.step(pil_test::input_at(k));
+                bare_ins[static_cast<std::size_t>(k)] = r.counter * link.instructions_per_count();
+                stack_bare = std::max(stack_bare, r.stack_step_bytes);
+                ck_assert_int_eq(r.flags & (DOCK_FLAG_GO_AROUND | DOCK_FLAG_GO_AROUND_COMMITTED), 0u);
+            }
+            double d_sum = 0.0, d_max = -1e30, d_min = 1e30;
+            for (int k = 0; k < first_own; ++k) {
+                const double d = sup_ins[static_cast<std::size_t>(k)] - bare_ins[static_cast<std::size_t>(k)];
+                d_sum += d;
+                d_max = std::max(d_max, d);
+                d_min = std::min(d_min, d);
+            }
+            ck_assert_int_gt(first_own, 10);
+            ck_assert_double_gt(d_min, 0.0); // the supervisor's checks cost something every step
+            ck_assert_uint_lt(hwm, 2048u);
+            std::printf("  %-12s %s: law drives %d steps (%d committed): supervisor +%.0f instructions/step mean, "
+                        "+%.0f min, +%.0f max; own steps %d: mean %.0f max %.0f; stack per step %u B (law alone %u B), "
+                        "high-water %u B\n",
+                        name, forced ? "commits" : "aborts ", first_own, committed, d_sum / first_own, d_min, d_max,
+                        own, own > 0 ? own_sum / own : 0.0, own_max, stack_sup, stack_bare, hwm);
+        }
+    }
     expect_no_children();
 }
 END_TEST
@@ -415,7 +524,8 @@ static Suite* pil_link_suite()
     suite_add_tcase(s, life);
     TCase* laws = tcase_create("laws");
     tcase_add_test(laws, test_laws_on_target);
-    tcase_set_timeout(laws, 300);
+    tcase_add_test(laws, test_supervised_on_target);
+    tcase_set_timeout(laws, 600);
     suite_add_tcase(s, laws);
     TCase* faults = tcase_create("faults");
     tcase_add_test(faults, test_corrupted_reply);
