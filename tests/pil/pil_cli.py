@@ -15,6 +15,11 @@ Checks:
     called the sweep finished);
   - dock-sim --pil FIRMWARE --log FIRMWARE (the log over its input, directly or as a hard link):
     refused, exit 2, the image unchanged;
+  - dock-sweep --pil --supervisor go-around (pure pursuit going around twice in (0.3, 0.4) m/s,
+    PGCC committing at once) against the same sweep on the host: the same runs, outcomes, attempts
+    and entrance values within 1e-6; the manifest records the supervisor and the image's SHA-256;
+    the sweep killed (SIGKILL) after its first result and run again by the same command finishes
+    the other run only; once more, it runs nothing;
   - dock-sweep --pil with the image that boots and never answers: each attempt a link failure
     (start-up), the run tried 3 times, then written as link_fault (outcome 7) and the sweep stopped
     (exit 1); the same command runs it again.
@@ -107,12 +112,81 @@ def main():
         for f in fields:
             if abs(getattr(a, f) - getattr(b, f)) > TOL:
                 fail("run %s: %s %r on the host, %r in PIL" % (key, f, getattr(a, f), getattr(b, f)))
+    n_supervised = check_supervised_sweep(dock_sweep, firmware, work, run_result_t, lcm)
     check_images_refused(dock_sim, dock_sweep, args, work)
     check_log_over_the_firmware(dock_sim, args, firmware, work)
     check_link_failures_retried(dock_sweep, mute, work, run_result_t, lcm)
-    print("pil_cli.py: dock-sim --pil and dock-sweep --pil agree with the host (%d sweep runs); images, the "
-          "firmware's identity and the log over the firmware refused as they must be" % len(sweeps["pil"]))
+    print("pil_cli.py: dock-sim --pil and dock-sweep --pil agree with the host (%d sweep runs, %d supervised); "
+          "images, the firmware's identity and the log over the firmware refused as they must be"
+          % (len(sweeps["pil"]), n_supervised))
     return 0
+
+
+def check_supervised_sweep(dock_sweep, firmware, work, run_result_t, lcm):
+    import json
+    import time
+    fields = [f for f in run_result_t.__slots__ if f.startswith(("mouth_", "throat_"))]
+    sweeps = {}
+    for kind in ("host", "pil"):
+        out = os.path.join(work, "pil_cli_supervised_%s_%d" % (kind, os.getpid()))
+        shutil.rmtree(out, ignore_errors=True)
+        cmd = [dock_sweep, "--out", out, "--trials", "1", "--levels", "1", "--methods", "pure-pursuit,pgcc",
+               "--grid-u", "0.3", "--grid-v", "0.4", "--start", "-60,0,0", "--jobs", "1", "--quiet",
+               "--supervisor", "go-around"] + (["--pil"] if kind == "pil" else [])
+        if kind == "pil":
+            # stopped after its first result, then resumed by the same command
+            log = os.path.join(out, "results.lcmlog")
+            p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            t0 = time.monotonic()
+            while p.poll() is None and time.monotonic() - t0 < 300:
+                if os.path.exists(log) and len(results(log, run_result_t, lcm)) >= 1:
+                    p.kill()  # SIGKILL: the run in flight (and its QEMU, parent-death signal) dies
+                    break
+                time.sleep(0.05)
+            p.communicate(timeout=300)
+            first = results(log, run_result_t, lcm)
+            if len(first) != 1:
+                fail("supervised PIL sweep killed after its first result holds %d results" % len(first))
+            s = run(cmd)
+            if s.returncode != 0:
+                fail("supervised PIL sweep resumed: exit %d, %s" % (s.returncode, s.stderr))
+            again = results(log, run_result_t, lcm)
+            if len(again) != 2 or any(k not in again for k in first):
+                fail("supervised PIL sweep resumed holds %s after %s" % (sorted(again), sorted(first)))
+            count = sum(1 for e in lcm.EventLog(log, "r") if e.channel == "RUN_RESULT")
+            if count != 2:
+                fail("supervised PIL sweep resumed: %d RUN_RESULT events for 2 runs" % count)
+            before = snapshot(out)
+            s = run(cmd)
+            if s.returncode != 0 or snapshot(out) != before:
+                fail("supervised PIL sweep run once more: exit %d or the directory changed" % s.returncode)
+            manifest = json.load(open(os.path.join(out, "manifest.json")))
+            want = hashlib.sha256(open(firmware, "rb").read()).hexdigest()
+            if (manifest.get("supervisor") != "go-around" or manifest.get("guidance") != "pil" or
+                    manifest.get("pil_firmware_sha256") != want):
+                fail("supervised PIL manifest: %r %r %r" % (manifest.get("supervisor"), manifest.get("guidance"),
+                                                            manifest.get("pil_firmware_sha256")))
+        else:
+            s = run(cmd)
+            if s.returncode != 0:
+                fail("supervised host sweep: exit %d, %s" % (s.returncode, s.stderr))
+        sweeps[kind] = results(os.path.join(out, "results.lcmlog"), run_result_t, lcm)
+        shutil.rmtree(out, ignore_errors=True)
+    if len(sweeps["host"]) != 2 or sorted(sweeps["host"]) != sorted(sweeps["pil"]):
+        fail("supervised sweeps hold different runs: %s / %s" % (sorted(sweeps["host"]), sorted(sweeps["pil"])))
+    attempts = {}
+    for key, a in sweeps["host"].items():
+        b = sweeps["pil"][key]
+        if a.outcome != b.outcome or a.attempts != b.attempts:
+            fail("supervised run %s: outcome %s / %s, attempts %d / %d (host / PIL)" %
+                 (key, a.outcome_name, b.outcome_name, a.attempts, b.attempts))
+        for f in fields:
+            if abs(getattr(a, f) - getattr(b, f)) > TOL:
+                fail("supervised run %s: %s %r on the host, %r in PIL" % (key, f, getattr(a, f), getattr(b, f)))
+        attempts[a.method_id] = a.attempts
+    if attempts != {1: 3, 2: 1}:  # pure pursuit goes around twice, PGCC commits at once
+        fail("supervised sweep attempts by method: %r" % attempts)
+    return len(sweeps["pil"])
 
 
 def check_link_failures_retried(dock_sweep, mute, work, run_result_t, lcm):
