@@ -34,15 +34,15 @@
 
 /* Message types. A request from the host has the high bit clear; the firmware answers with the
  * request's type | PIL_MSG_REPLY and the request's sequence number, or with PIL_MSG_ERROR. */
-#define PIL_MSG_REPLY  0x80u
-#define PIL_MSG_HELLO  0x01u /**< host: u16 protocol version */
-#define PIL_MSG_CONFIG 0x02u /**< host: u8 method, u8 n, n x (u16 parameter index, f32 value) */
-#define PIL_MSG_STEP   0x03u /**< host: dock_input_t, 9 x f32 in field order */
-#define PIL_MSG_RESET  0x04u /**< host: empty */
-#define PIL_MSG_INJECT 0x05u /**< host: u8 fault (PIL_FAULT_*), taking effect at the next STEP */
+#define PIL_MSG_REPLY      0x80u
+#define PIL_MSG_HELLO      0x01u /**< host: u16 protocol version */
+#define PIL_MSG_CONFIG     0x02u /**< host: u8 method, u8 n, n x (u16 parameter index, f32 value) */
+#define PIL_MSG_STEP       0x03u /**< host: dock_input_t, 9 x f32 in field order */
+#define PIL_MSG_RESET      0x04u /**< host: empty */
+#define PIL_MSG_INJECT     0x05u /**< host: u8 fault (PIL_FAULT_*), taking effect at the next STEP */
 #define PIL_MSG_SUPERVISOR 0x06u /**< host, after CONFIG: u8 PIL_SUPERVISOR_*, u8 n, n x (u16 index, f32) */
-#define PIL_MSG_FAULT 0x7Eu /**< firmware, unsolicited: a processor fault report (then silence) */
-#define PIL_MSG_ERROR 0x7Fu /**< firmware: a request it refused (u16 code, u16 expected seq, u8 type, u8 0) */
+#define PIL_MSG_FAULT      0x7Eu /**< firmware, unsolicited: a processor fault report (then silence) */
+#define PIL_MSG_ERROR      0x7Fu /**< firmware: a request it refused (u16 code, u16 expected seq, u8 type, u8 0) */
 
 /* Payload lengths [bytes]. */
 #define PIL_LEN_HELLO            2u
