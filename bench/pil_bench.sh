@@ -5,7 +5,10 @@
 #  2. the target facts and libm agreement (bench/pil_probe.c on the emulated Cortex-M4F and on
 #     the host, compared by bench/pil_probe_compare.py);
 #  3. every law's default Level 1 run (-300, 0, 0, no current) on the host and in PIL: outcome,
-#     wall time, guidance steps, instructions per step (mean / max) and the stack figures.
+#     wall time, guidance steps, instructions per step (mean / max) and the stack figures;
+#  4. the same runs in PIL with the go-around supervisor (docs/go-around.md: a law that commits at
+#     once flies the run of step 3, so the difference is the supervisor's cost), and pure pursuit
+#     at Level 1 in (0.3, 0.4) m/s from (-60, 0, 0), which goes around twice.
 set -euo pipefail
 if [ "$#" -ne 7 ]; then
   echo "usage: $0 PYTHON DOCK_SIM FIRMWARE_MAP PROBE_ELF HOST_PROBE QEMU WORK_DIR" >&2
@@ -33,3 +36,12 @@ for m in "${methods[@]}"; do
   printf '%-13s PIL:  %s\n' "" "$(head -n1 <<< "$p" | sed -E 's/.*(outcome=[a-z_]+).*(wall_time=[0-9.]+ s).*/\1 \2/')"
   printf '%-13s       %s\n' "" "$(tail -n1 <<< "$p")"
 done
+echo "== the go-around supervisor in PIL: the runs above supervised, then pure pursuit going around"
+for m in "${methods[@]}"; do
+  p="$("$sim" --method "$m" --pil --supervisor go-around)"
+  printf '%-13s PIL:  %s\n' "$m" "$(head -n1 <<< "$p" | sed -E 's/.*(outcome=[a-z_]+).*(attempts=[0-9]+).*(wall_time=[0-9.]+ s).*/\1 \2 \3/')"
+  printf '%-13s       %s\n' "" "$(tail -n1 <<< "$p")"
+done
+p="$("$sim" --method pure-pursuit --current 0.3,0.4 --start -60,0,0 --pil --supervisor go-around)"
+printf '%-13s PIL:  %s\n' "pure-pursuit" "$(head -n1 <<< "$p" | sed -E 's/.*(outcome=[a-z_]+).*(attempts=[0-9]+).*(wall_time=[0-9.]+ s).*/\1 \2 \3/') (0.3, 0.4) m/s from -60 m"
+printf '%-13s       %s\n' "" "$(tail -n1 <<< "$p")"
