@@ -2,9 +2,9 @@
  * @file pil_server.h
  * @brief The firmware's request handler (docs/pil.md): takes received bytes, runs the libdock law
  *        they ask for through dock_law.h and dock_params.h (alone, or wrapped in the go-around
- *        supervisor of go_around.h), and builds the reply frame. Portable
- *        C99: the board (UART, counter, stack, faults) comes in through pil_board_t, so the host
- *        tests compile this file too and run it against the host link's protocol code.
+ *        supervisor of go_around.h), and builds the reply frame. Portable C99: the board (UART,
+ *        counter, stack, faults) comes in through pil_board_t, so the host tests compile this file
+ *        too and run it against the host link's protocol code.
  */
 #ifndef PIL_SERVER_H
 #define PIL_SERVER_H

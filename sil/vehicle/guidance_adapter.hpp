@@ -6,7 +6,8 @@
 // With a PIL endpoint the step runs on the firmware instead (docs/pil.md): the same params, sent
 // row by row from libdock's descriptor table, and the same dock_input_t, over sil::PilLink.
 // With the go-around supervisor (libdock/go_around.h, docs/go-around.md) the law's step goes
-// through dock_go_around_step, which wraps the law through the dispatcher.
+// through dock_go_around_step, which wraps the law through the dispatcher; with PIL too, on the
+// firmware (its rows sent after the law's, docs/pil.md).
 #pragma once
 
 #include <memory>
