@@ -115,9 +115,11 @@ START_TEST(test_supervisor_in_the_manifest) {
     other = plain;
     other.supervisor_settings = r.supervisor_settings;
     ck_assert(sil_test::throws<std::invalid_argument>([&] { sil::validate_request(other); }));
+    // the supervisor also runs on the PIL firmware (docs/go-around.md): a supervised "pil" request
     other = r;
     other.guidance = "pil";
-    ck_assert(sil_test::throws<std::invalid_argument>([&] { sil::validate_request(other); }));
+    other.pil_firmware_sha256 = std::string(64, 'a');
+    sil::validate_request(other);
 }
 END_TEST
 
