@@ -16,6 +16,7 @@
 #include "sil/sweep/sweep_request.hpp"
 #include "sil/vehicle/law_settings.hpp"
 #include "sweep_fake_run.hpp"
+#include "sweep_fixtures.hpp"
 #include "throws.hpp"
 
 #include <check.h>  // last: its macros clash with some standard headers when included before them
@@ -25,25 +26,8 @@ using sil::SweepRequest;
 
 namespace {
 
-struct TmpDir {
-    std::string path;
-    TmpDir() {
-        std::string tmpl = "/tmp/sil_sweep_kinds.XXXXXX";
-        std::vector<char> buf(tmpl.begin(), tmpl.end());
-        buf.push_back('\0');
-        ck_assert_ptr_nonnull(mkdtemp(buf.data()));
-        path = buf.data();
-    }
-    ~TmpDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-std::string read_file(const std::string& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
+using sweep_test::read_file;
+using sweep_test::TmpDir;
 
 // 1 level x 2 methods x 2 currents x 2 trials = 8 runs.
 SweepRequest small_request() {

@@ -23,6 +23,7 @@
 #include "sil/sweep/sweep_request.hpp"
 #include "sil/vehicle/methods.hpp"
 #include "sweep_fake_run.hpp"
+#include "sweep_fixtures.hpp"
 #include "throws.hpp"
 
 #include <check.h>  // last: its macros clash with some standard headers when included before them
@@ -32,25 +33,8 @@ using sil::SweepRequest;
 
 namespace {
 
-struct TmpDir {
-    std::string path;
-    TmpDir() {
-        std::string tmpl = "/tmp/sil_sweep_regions.XXXXXX";
-        std::vector<char> buf(tmpl.begin(), tmpl.end());
-        buf.push_back('\0');
-        ck_assert_ptr_nonnull(mkdtemp(buf.data()));
-        path = buf.data();
-    }
-    ~TmpDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-std::string read_file(const std::string& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
+using sweep_test::read_file;
+using sweep_test::TmpDir;
 
 // Entrance: 1 level, hold, 1 current, 3 offsets x 3 headings at 3 m, `trials` per start state.
 SweepRequest entrance_request(int trials) {
