@@ -14,6 +14,7 @@
 #include "sil/base/safe_write.hpp"
 #include "sil/base/sha256.hpp"
 #include "sil/base/text.hpp"
+#include "tmp_dir.hpp"
 
 #include <check.h>
 
@@ -21,23 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string make_tmpdir() {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/sil_safe_write.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    ck_assert_ptr_nonnull(mkdtemp(buf.data()));
-    return std::string(buf.data());
-}
-
-struct TmpDir {
-    std::string path = make_tmpdir();
-    ~TmpDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string sub(const std::string& name) const { return (fs::path(path) / name).string(); }
-};
+using sil_test::TmpDir;
 
 std::string slurp(const std::string& p) {
     std::ifstream f(p, std::ios::binary);

@@ -25,6 +25,7 @@
 #include "sil/sweep/sweep_request.hpp"
 #include "sweep_cli.hpp"
 #include "sweep_fake_run.hpp"
+#include "tmp_dir.hpp"
 
 #include <check.h>  // last: it defines a macro named fail
 
@@ -35,23 +36,7 @@ using sweep_test::fake_run;
 
 namespace {
 
-std::string make_tmpdir() {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/sil_sweep_rules.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    ck_assert_ptr_nonnull(mkdtemp(buf.data()));
-    return std::string(buf.data());
-}
-
-struct TmpDir {
-    std::string path = make_tmpdir();
-    ~TmpDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string sub(const std::string& name) const { return (fs::path(path) / name).string(); }
-};
+using sil_test::TmpDir;
 
 // 1 level x 2 methods x (2 x 2) grid x 2 trials = 16 runs, start -40 m.
 SweepRequest small_request() {
